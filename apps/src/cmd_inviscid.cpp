@@ -24,6 +24,7 @@
 #include "couple/case.hpp"
 #include "couple/coupler.hpp"
 #include "couple/output.hpp"
+#include "memory_guard.hpp"
 #include "terminal.hpp"
 
 namespace aerocouple_cli {
@@ -34,8 +35,9 @@ using Json = nlohmann::ordered_json;
 constexpr double kRadToDeg = 57.29577951308232;
 
 struct InviscidArgs {
-  std::string case_file;  ///< empty: the built-in case
-  std::string out_dir;    ///< empty: the case's output.dir
+  std::string case_file;   ///< empty: the built-in case
+  std::string out_dir;     ///< empty: the case's output.dir
+  std::string max_memory;  ///< empty: the system's available memory
 };
 
 std::string G(double v, int digits = 10) {
@@ -63,6 +65,11 @@ int RunInviscid(const InviscidArgs& args) {
   // -o is the user's own choice and may name any folder; the case's output.dir must stay inside the
   // working directory.
   const fs::path dir = args.out_dir.empty() ? couple::CheckedOutputDir(c) : fs::path(args.out_dir);
+  {
+    couple::CouplerOptions panel_only = couple::CouplerOptions::FromCase(c);
+    panel_only.mode = couple::CouplingMode::kInviscid;
+    if (const auto refused = CheckMemory(c, panel_only, args.max_memory, false)) return *refused;
+  }
   const aero::Mesh mesh = aero::MakeMesh(c.configuration, c.mesh);
   std::vector<Solved> solved;
   Json skipped = Json::array();
@@ -211,6 +218,7 @@ void AddInviscidCommand(CLI::App& app, Action& action) {
   cmd->add_option("-o,--output", args->out_dir,
                   "output folder (default: the case's output.dir; that one must stay inside the "
                   "working folder, this one may be any folder)");
+  cmd->add_option("--max-memory", args->max_memory, kMaxMemoryHelp)->type_name("SIZE");
   cmd->callback([args, &action] { action = [args] { return RunInviscid(*args); }; });
 }
 

@@ -35,6 +35,7 @@
 #include "couple/plot.hpp"
 #include "couple/sweep.hpp"
 #include "couple/version.hpp"
+#include "memory_guard.hpp"
 #include "progress.hpp"
 #include "terminal.hpp"
 
@@ -56,6 +57,7 @@ struct RunArgs {
   bool quiet = false;
   bool overwrite = false;
   bool resume = false;
+  std::string max_memory;  ///< empty: the system's available memory
 };
 
 std::string Fmt(const char* f, double v) {
@@ -557,6 +559,7 @@ int Run(const RunArgs& args) {
               << TerminalSafe(dir.string()) << "\n";
     return kExitOk;
   }
+  if (const auto refused = CheckMemory(c, opt, args.max_memory, args.quiet)) return *refused;
   // The output folder is made and tried before any computing, so that a folder that cannot be
   // written costs nothing (a probe file written atomically, then removed).
   {
@@ -749,6 +752,7 @@ void AddRunCommand(CLI::App& app, Action& action) {
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--threads", args->threads, "worker threads (0: all cores)")
       ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--max-memory", args->max_memory, kMaxMemoryHelp)->type_name("SIZE");
   cmd->add_flag("--no-plots", args->no_plots, "do not write the plots");
   cmd->add_flag("--no-vtk", args->no_vtk, "do not write the surface VTK files");
   cmd->add_flag("-q,--quiet", args->quiet, "no progress bar and no summary");

@@ -50,6 +50,9 @@ int main(int argc, char** argv) {
   } catch (const aero::InvalidArgument& e) {
     std::cerr << "error: " << TerminalSafe(e.what()) << "\n";
     return kExitBadInput;
+  } catch (const couple::InvalidArgument& e) {
+    std::cerr << "error: " << TerminalSafe(e.what()) << "\n";
+    return kExitBadInput;
   } catch (const bl::InvalidArgument& e) {
     std::cerr << "error: " << TerminalSafe(e.what()) << "\n";
     return kExitBadInput;

@@ -8,6 +8,7 @@
 #include "couple/error.hpp"
 #include "couple/friction_estimates.hpp"
 #include "couple/mapping.hpp"
+#include "couple/memory_estimate.hpp"
 #include "couple/output.hpp"
 #include "couple/plot.hpp"
 #include "couple/sweep.hpp"
