@@ -648,6 +648,18 @@ int Run(const RunArgs& args) {
       if (tty) bar.Print(line);
       std::cerr << "warning: " << line << "\n";
     };
+    // Points of the Mach number under way already shown on the bar: it advances as each attitude
+    // finishes, so that a Mach number of many minutes does not look like a hang.
+    std::size_t shown_in_mach = 0;
+    const auto within = [&](const couple::MachProgress& p) {
+      const std::string status = "M = " + Fmt("%g", p.mach) + ", pass " + std::to_string(p.pass);
+      if (p.points_done > shown_in_mach) {
+        bar.Advance(p.points_done - shown_in_mach, status);
+        shown_in_mach = p.points_done;
+      } else {
+        bar.SetStatus(status);
+      }
+    };
     result = couple::ResumeSweep(
         c, opt, resume.kept,
         [&](std::size_t done, std::size_t, const couple::MachResult& m) {
@@ -674,9 +686,11 @@ int Run(const RunArgs& args) {
                   ", beta = " + Fmt("%g", p.beta * kDeg) + ": no result: " + p.message));
             }
           }
-          bar.Advance(m.points.size(), "M = " + Fmt("%g", m.mach) + " done");
+          bar.Advance(m.points.size() - std::min(shown_in_mach, m.points.size()),
+                      "M = " + Fmt("%g", m.mach) + " done");
+          shown_in_mach = 0;
         },
-        stop);
+        stop, within);
     bar.Finish();
     if (const int sig = StopSignals::Received(); sig != 0) {
       // The tables of the finished Mach numbers are written; surface files and plots are left

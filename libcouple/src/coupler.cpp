@@ -457,7 +457,9 @@ std::optional<aero::BoundaryConditionForm> SweepBoundaryCondition(
   return aero::ResolvedBoundaryCondition(probe, mesh);
 }
 
-MachResult Coupler::RunMach(double mach) const {
+MachResult Coupler::RunMach(double mach) const { return RunMach(mach, {}); }
+
+MachResult Coupler::RunMach(double mach, const MachProgressCallback& progress) const {
   const Impl& im = *impl_;
   const Case& cs = im.the_case;
   const CouplerOptions& opt = im.options;
@@ -684,6 +686,15 @@ MachResult Coupler::RunMach(double mach) const {
   };
   // A failure in the layers or the build-up of one attitude costs that attitude (its first pass)
   // or its last pass (later passes), never the other attitudes of the Mach number.
+  const auto report = [&](int it) {
+    if (!progress) return;
+    MachProgress p;
+    p.mach = mach;
+    p.pass = it;
+    p.points_done = static_cast<std::size_t>(std::count(done.begin(), done.end(), true));
+    p.points_total = na;
+    progress(p);
+  };
   auto isolated_pass = [&](std::size_t a, const aero::ConditionResult& cond, int it, double shift) {
     try {
       point_pass(a, cond, it, shift);
@@ -739,12 +750,16 @@ MachResult Coupler::RunMach(double mach) const {
                                               ": " + w);
         break;
       }
-      for (std::size_t a = 0; a < na; ++a)
-        if (!done[a]) isolated_pass(a, sol.conditions[a], it, 0.0);
+      for (std::size_t a = 0; a < na; ++a) {
+        if (done[a]) continue;
+        isolated_pass(a, sol.conditions[a], it, 0.0);
+        report(it);
+      }
     } else {
       // Displacement pass: re-panel the displacement surface of each attitude and solve again.
       for (std::size_t a = 0; a < na; ++a) {
         if (done[a]) continue;
+        if (a > 0) report(it);  // the previous attitude's pass, whichever way it ended
         const std::string pass_name = "displacement pass " + std::to_string(it);
         const auto t_mesh = Clock::now();
         try {
@@ -787,6 +802,7 @@ MachResult Coupler::RunMach(double mach) const {
         detail::IntegrateOnPhysicalSurface(im.mesh, cond, so.mach > 1.0);
         isolated_pass(a, cond, it, last_geometry[a].max_body_shift);
       }
+      report(it);
     }
     if (it >= 2) mr.coupling_seconds += Seconds(t_pass);
     if (std::all_of(done.begin(), done.end(), [](bool d) { return d; })) break;

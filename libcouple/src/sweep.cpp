@@ -180,7 +180,8 @@ SweepResult RunSweep(const Case& c, const CouplerOptions& options, const SweepPr
 
 SweepResult ResumeSweep(const Case& c, const CouplerOptions& options,
                         const std::vector<std::optional<MachResult>>& previous,
-                        const SweepProgress& progress, const std::function<bool()>& stop) {
+                        const SweepProgress& progress, const std::function<bool()>& stop,
+                        const MachProgressCallback& within) {
   const auto t0 = std::chrono::steady_clock::now();
   const std::size_t total = c.flow.mach.size();
   // The earlier results are checked before the mesh is built: a mismatch is a caller's error
@@ -231,7 +232,7 @@ SweepResult ResumeSweep(const Case& c, const CouplerOptions& options,
     const double mach = c.flow.mach[k];
     MachResult mr;
     try {
-      mr = coupler.RunMach(mach);
+      mr = coupler.RunMach(mach, within);
     } catch (const std::exception& e) {
       // RunMach records bad physics itself; anything else still must not end the sweep.
       mr = MachResult{};

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -108,6 +109,49 @@ void ExpectConverges(double mach) {
 
 TEST(CouplerTranspiration, ConvergesAtMach05WithinTheIterationCap) { ExpectConverges(0.5); }
 TEST(CouplerTranspiration, ConvergesAtMach2WithinTheIterationCap) { ExpectConverges(2.0); }
+
+// The progress callback: told after each attitude of each pass, the count of finished attitudes
+// never falls and ends at the total, the pass numbers follow the passes run, and listening changes
+// no number.
+void ExpectProgressReports(const std::string& mode) {
+  std::string text = OgiveCylinder("0.5", mode, "turbulent");
+  const std::string one = "alpha_deg: [0]";
+  text.replace(text.find(one), one.size(), "alpha_deg: [0, 4, 8]");
+  const couple::Case c = couple::LoadCaseFromString(text);
+  const couple::Coupler coupler(c, Fast(c));
+  std::vector<couple::MachProgress> seen;
+  const couple::MachResult with =
+      coupler.RunMach(0.5, [&](const couple::MachProgress& p) { seen.push_back(p); });
+  const couple::MachResult without = coupler.RunMach(0.5);
+  ASSERT_TRUE(with.ok) << with.message;
+  ASSERT_EQ(with.points.size(), 3u);
+  ASSERT_FALSE(seen.empty());
+  int max_iterations = 0;
+  for (const auto& p : with.points) max_iterations = std::max(max_iterations, p.iterations);
+  for (std::size_t i = 0; i < seen.size(); ++i) {
+    EXPECT_EQ(seen[i].mach, 0.5);
+    EXPECT_EQ(seen[i].points_total, 3u);
+    EXPECT_GE(seen[i].pass, 1);
+    EXPECT_LE(seen[i].pass, max_iterations);
+    if (i > 0) {
+      EXPECT_GE(seen[i].points_done, seen[i - 1].points_done) << "report " << i;
+      EXPECT_GE(seen[i].pass, seen[i - 1].pass) << "report " << i;
+    }
+  }
+  EXPECT_EQ(seen.back().points_done, 3u);
+  EXPECT_EQ(seen.back().pass, max_iterations);
+  EXPECT_GE(seen.size(), 3u) << "one report per attitude and pass at least";
+  for (std::size_t a = 0; a < 3; ++a)
+    EXPECT_EQ(with.points[a].drag.Total(), without.points[a].drag.Total()) << "attitude " << a;
+}
+
+TEST(CouplerProgress, ReportsEachAttitudeInTranspirationMode) {
+  ExpectProgressReports("transpiration");
+}
+TEST(CouplerProgress, ReportsEachAttitudeInDisplacementMode) {
+  ExpectProgressReports("displacement");
+}
+TEST(CouplerProgress, ReportsTheOnePassOfPressureMode) { ExpectProgressReports("pressure"); }
 
 TEST(CouplerInviscid, HasNoFrictionAndNoBaseDrag) {
   const couple::Case c = couple::LoadCaseFromString(OgiveCylinder("0.5", "inviscid", "turbulent"));

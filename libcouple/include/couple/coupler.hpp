@@ -37,6 +37,7 @@
 // couple/viscous_crossflow.hpp). Derivatives (CN_alpha, ...) are the panel solution's (with the
 // converged transpiration held fixed); friction derivatives are neglected.
 #include <Eigen/Core>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -172,6 +173,17 @@ struct COUPLE_EXPORT MachResult {
   std::string Summary() const;
 };
 
+/// Where RunMach stands, for a progress display inside one Mach number: a point (attitude) is
+/// finished when its coupling has converged, stopped or failed.
+struct COUPLE_EXPORT MachProgress {
+  double mach = 0.0;
+  int pass = 0;                  ///< the coupling pass just completed (1-based)
+  std::size_t points_done = 0;   ///< attitudes finished so far
+  std::size_t points_total = 0;  ///< attitudes of the Mach number
+};
+/// Called from the thread that runs RunMach, after each attitude's pass.
+using MachProgressCallback = std::function<void(const MachProgress&)>;
+
 class COUPLE_EXPORT Coupler {
  public:
   /// Validates the case and the options, meshes the configuration and maps the surface.
@@ -184,6 +196,8 @@ class COUPLE_EXPORT Coupler {
   /// Runs every attitude of the case at `mach`. Never throws for bad physics (transonic band,
   /// refused panels, separation): those are recorded in the result.
   MachResult RunMach(double mach) const;
+  /// As above, telling `progress` (if set) how far it is after each attitude of each pass.
+  MachResult RunMach(double mach, const MachProgressCallback& progress) const;
 
   const aero::Mesh& mesh() const;
   const SurfaceMap& map() const;

@@ -55,12 +55,15 @@ COUPLE_EXPORT SweepResult RunSweep(const Case& c, const CouplerOptions& options,
 /// order, `progress` receiving (computed so far, number to compute, result). The transonic fill
 /// then runs on the whole sweep, so the result is the one RunSweep gives in one go (timings
 /// aside). `stop` as above: when it ends the sweep, `machs` holds the taken and the computed Mach
-/// numbers in case order. Throws InvalidArgument ("previous[2].mach") when `previous` is longer
-/// than the case's Mach list or an entry holds another Mach number or another attitude count.
+/// numbers in case order. `within`, if set, is told the progress inside each computed Mach
+/// number (Coupler::RunMach). Throws InvalidArgument ("previous[2].mach") when `previous` is
+/// longer than the case's Mach list or an entry holds another Mach number or another attitude
+/// count.
 COUPLE_EXPORT SweepResult ResumeSweep(const Case& c, const CouplerOptions& options,
                                       const std::vector<std::optional<MachResult>>& previous,
                                       const SweepProgress& progress,
-                                      const std::function<bool()>& stop);
+                                      const std::function<bool()>& stop,
+                                      const MachProgressCallback& within = {});
 /// As above with CouplerOptions::FromCase(c).
 COUPLE_EXPORT SweepResult RunSweep(const Case& c, const SweepProgress& progress = {});
 
