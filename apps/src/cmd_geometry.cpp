@@ -141,14 +141,12 @@ int RunGeometry(const GeometryArgs& args) {
             {"mesh_check",
              {{"ok", check.ok()}, {"closure", check.closure}, {"problems", check.problems}}}};
 
-  // 3. Write: the surface (with panel areas) for ParaView, then the JSON summary.
+  // 3. Write: the surface (WriteVtk adds the panel areas itself) for ParaView, then the JSON
+  // summary.
   fs::create_directories(dir);
   const fs::path surface =
       dir / (format == couple::VtkFormat::kVtu ? "surface.vtu" : "surface.vtk");
-  aero::PanelField area{"area", 1, {}};
-  area.values.reserve(mesh.size());
-  for (const auto& p : mesh.panels) area.values.push_back(p.area);
-  aero::WriteVtk(mesh, {area}, surface);
+  aero::WriteVtk(mesh, {}, surface);
   const fs::path json_path = dir / "geometry.json";
   couple::WriteFileAtomically(json_path, json.dump(2) + "\n");
 
