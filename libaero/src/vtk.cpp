@@ -1,14 +1,20 @@
-// VTK surface output (ParaView): XML UnstructuredGrid (.vtu, ASCII) or legacy ASCII (.vtk).
-// Each panel is one cell (VTK_QUAD = 9, or VTK_TRIANGLE = 5 when c[3] == c[2]) with its own
-// corner points (no point merging, so per-cell data stays per cell). Written to a temporary file
-// beside the target and renamed over it (atomic on POSIX file systems).
+// VTK surface output (ParaView): XML UnstructuredGrid (.vtu, ASCII or raw appended binary) or
+// legacy ASCII (.vtk), and .pvd collections. Each panel is one cell (VTK_QUAD = 9, or
+// VTK_TRIANGLE = 5 when c[3] == c[2]) with its own corner points (no point merging, so per-cell
+// data stays per cell). Written to a temporary file beside the target and renamed over it (atomic
+// on POSIX file systems).
 #include "aero/vtk.hpp"
 
+#include <bit>
 #include <cerrno>
+#include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <fstream>
+#include <functional>
 #include <random>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 
@@ -62,11 +68,20 @@ std::vector<Cell> CellArrays(const Mesh& mesh, const std::vector<PanelField>& fi
         const std::size_t cell = v / static_cast<std::size_t>(pf.components);
         std::ostringstream os;
         os << pf.values[v];
-        detail::Fail(fname + ".values[" + std::to_string(v) + "]", os.str(),
-                     "must be finite (field \"" + pf.name + "\", cell " + std::to_string(cell) +
-                         (pf.components == 3 ? ", component " + std::to_string(v % 3) : std::string()) + ")");
+        detail::Fail(
+            fname + ".values[" + std::to_string(v) + "]", os.str(),
+            "must be finite (field \"" + pf.name + "\", cell " + std::to_string(cell) +
+                (pf.components == 3 ? ", component " + std::to_string(v % 3) : std::string()) +
+                ")");
       }
-    out.push_back({CleanName(pf.name), pf.components, false, pf.values});
+    const std::string clean = CleanName(pf.name);
+    // A repeated name makes the file ambiguous, and VTK 9.1's XML reader crashes on it.
+    for (const Cell& c : out)
+      if (c.name == clean)
+        detail::Fail(fname + ".name", pf.name,
+                     "is already an array of the file (component, ring, index, normal and area "
+                     "are always written; blanks and quotes become '_')");
+    out.push_back({clean, pf.components, false, pf.values});
   }
   return out;
 }
@@ -82,13 +97,28 @@ void WriteValues(std::ostream& os, const Cell& c) {
   os << '\n';
 }
 
+// The component names as VTK writes a string array in ASCII: each byte as a (signed) decimal
+// number, each string ended by a 0. ParaView shows it in the information panel, so the integer
+// "component" cell array can be read as a name.
+void WriteComponentNames(std::ostream& os, const Mesh& mesh) {
+  os << "    <FieldData>\n      <Array type=\"String\" Name=\"component_names\" NumberOfTuples=\""
+     << mesh.components.size() << "\" format=\"ascii\">\n";
+  for (const Component& c : mesh.components) {
+    os << "       ";
+    for (char ch : c.name) os << ' ' << static_cast<int>(static_cast<signed char>(ch));
+    os << " 0\n";
+  }
+  os << "      </Array>\n    </FieldData>\n";
+}
+
 void WriteXml(std::ostream& os, const Mesh& mesh, const std::vector<Cell>& cells) {
   std::size_t npts = 0;
   for (const Panel& p : mesh.panels) npts += IsTriangle(p) ? 3 : 4;
   os << "<?xml version=\"1.0\"?>\n"
         "<VTKFile type=\"UnstructuredGrid\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
-        "  <UnstructuredGrid>\n"
-     << "    <Piece NumberOfPoints=\"" << npts << "\" NumberOfCells=\"" << mesh.panels.size()
+        "  <UnstructuredGrid>\n";
+  WriteComponentNames(os, mesh);
+  os << "    <Piece NumberOfPoints=\"" << npts << "\" NumberOfCells=\"" << mesh.panels.size()
      << "\">\n"
      << "      <Points>\n        <DataArray type=\"Float64\" NumberOfComponents=\"3\" "
         "format=\"ascii\">\n";
@@ -118,6 +148,75 @@ void WriteXml(std::ostream& os, const Mesh& mesh, const std::vector<Cell>& cells
     os << "        </DataArray>\n";
   }
   os << "      </CellData>\n    </Piece>\n  </UnstructuredGrid>\n</VTKFile>\n";
+}
+
+// Raw appended data: every array is a UInt64 byte count followed by its values, little-endian
+// whatever the host (bytes are composed explicitly, not copied from memory).
+class Appended {
+ public:
+  std::uint64_t size() const { return bytes_.size(); }
+  const std::string& bytes() const { return bytes_; }
+  void Header(std::uint64_t count, std::size_t width) { Put(count * width, 8); }
+  void Put(std::uint64_t v, int width) {
+    for (int b = 0; b < width; ++b) bytes_.push_back(static_cast<char>((v >> (8 * b)) & 0xffu));
+  }
+  void PutDouble(double v) { Put(std::bit_cast<std::uint64_t>(v), 8); }
+
+ private:
+  std::string bytes_;
+};
+
+void WriteXmlBinary(std::ostream& os, const Mesh& mesh, const std::vector<Cell>& cells) {
+  std::size_t npts = 0;
+  for (const Panel& p : mesh.panels) npts += IsTriangle(p) ? 3 : 4;
+  const std::size_t ncells = mesh.panels.size();
+  Appended data;
+  std::ostringstream xml;
+  const auto array = [&](const char* type, const std::string& name, int components) {
+    xml << "        <DataArray type=\"" << type << '"';
+    if (!name.empty()) xml << " Name=\"" << name << '"';
+    if (components > 1) xml << " NumberOfComponents=\"" << components << '"';
+    xml << " format=\"appended\" offset=\"" << data.size() << "\"/>\n";
+  };
+  xml << "      <Points>\n";
+  array("Float64", "", 3);
+  data.Header(3 * npts, 8);
+  for (const Panel& p : mesh.panels)
+    for (int k = 0; k < (IsTriangle(p) ? 3 : 4); ++k)
+      for (int d = 0; d < 3; ++d) data.PutDouble(p.corners[k][d]);
+  xml << "      </Points>\n      <Cells>\n";
+  array("Int64", "connectivity", 1);
+  data.Header(npts, 8);
+  for (std::uint64_t i = 0; i < npts; ++i) data.Put(i, 8);
+  array("Int64", "offsets", 1);
+  data.Header(ncells, 8);
+  std::uint64_t next = 0;
+  for (const Panel& p : mesh.panels) data.Put(next += IsTriangle(p) ? 3 : 4, 8);
+  array("UInt8", "types", 1);
+  data.Header(ncells, 1);
+  for (const Panel& p : mesh.panels) data.Put(IsTriangle(p) ? 5 : 9, 1);
+  xml << "      </Cells>\n      <CellData Scalars=\"component\" Normals=\"normal\">\n";
+  for (const Cell& c : cells) {
+    array(c.integer ? "Int32" : "Float64", c.name, c.components);
+    data.Header(c.values.size(), c.integer ? 4 : 8);
+    for (double v : c.values) {
+      if (c.integer)
+        data.Put(static_cast<std::uint32_t>(static_cast<std::int32_t>(v)), 4);
+      else
+        data.PutDouble(v);
+    }
+  }
+  xml << "      </CellData>\n";
+  // header_type needs file version 1.0; the ASCII files keep 0.1, which has no headers to size.
+  os << "<?xml version=\"1.0\"?>\n"
+        "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" "
+        "header_type=\"UInt64\">\n"
+        "  <UnstructuredGrid>\n";
+  WriteComponentNames(os, mesh);
+  os << "    <Piece NumberOfPoints=\"" << npts << "\" NumberOfCells=\"" << ncells << "\">\n"
+     << xml.str() << "    </Piece>\n  </UnstructuredGrid>\n  <AppendedData encoding=\"raw\">\n   _";
+  os.write(data.bytes().data(), static_cast<std::streamsize>(data.bytes().size()));
+  os << "\n  </AppendedData>\n</VTKFile>\n";
 }
 
 void WriteLegacy(std::ostream& os, const Mesh& mesh, const std::vector<Cell>& cells) {
@@ -162,29 +261,22 @@ void WriteLegacy(std::ostream& os, const Mesh& mesh, const std::vector<Cell>& ce
   }
 }
 
-}  // namespace
-
-void WriteVtk(const Mesh& mesh, const std::vector<PanelField>& fields,
-              const std::filesystem::path& path) {
-  const std::string ext = path.extension().string();
-  if (ext != ".vtu" && ext != ".vtk")
-    detail::Fail("path", path.string(), "the extension must be .vtu (XML) or .vtk (legacy)");
-  const std::vector<Cell> cells = CellArrays(mesh, fields);
+// Writes through `body` into a temporary file beside `path`, then renames it over `path`.
+void WriteAtomically(const std::filesystem::path& path,
+                     const std::function<void(std::ostream&)>& body) {
   std::random_device rd;
   std::ostringstream suffix;
   suffix << ".tmp" << std::hex << rd() << rd();
   std::filesystem::path tmp = path;
   tmp += suffix.str();
   {
-    std::ofstream os(tmp, std::ios::out | std::ios::trunc);
+    // Binary mode: the appended data must reach the file byte for byte on every platform.
+    std::ofstream os(tmp, std::ios::out | std::ios::trunc | std::ios::binary);
     if (!os)
       throw std::runtime_error("cannot open " + tmp.string() +
                                " for writing: " + std::strerror(errno));
     os.precision(17);
-    if (ext == ".vtu")
-      WriteXml(os, mesh, cells);
-    else
-      WriteLegacy(os, mesh, cells);
+    body(os);
     os.flush();
     if (!os) {
       os.close();
@@ -201,6 +293,81 @@ void WriteVtk(const Mesh& mesh, const std::vector<PanelField>& fields,
     throw std::runtime_error("cannot rename " + tmp.string() + " to " + path.string() + ": " +
                              ec.message());
   }
+}
+
+// The shortest text that reads back as the same double: a Mach number 0.8 is "0.8" on the time
+// slider, not 0.80000000000000004.
+std::string Shortest(double v) {
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
+}
+
+std::string XmlAttribute(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    switch (c) {
+      case '&':
+        out.append("&amp;");
+        break;
+      case '<':
+        out.append("&lt;");
+        break;
+      case '>':
+        out.append("&gt;");
+        break;
+      case '"':
+        out.append("&quot;");
+        break;
+      default:
+        out.push_back(c);
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+void WriteVtk(const Mesh& mesh, const std::vector<PanelField>& fields,
+              const std::filesystem::path& path, const VtkOptions& options) {
+  const std::string ext = path.extension().string();
+  if (ext != ".vtu" && ext != ".vtk")
+    detail::Fail("path", path.string(), "the extension must be .vtu (XML) or .vtk (legacy)");
+  const bool binary = options.encoding == VtkEncoding::kBinaryAppended;
+  if (binary && ext == ".vtk")
+    detail::Fail("options.encoding", std::string("binary"),
+                 "needs the XML format (.vtu); the legacy .vtk writer is ASCII only");
+  const std::vector<Cell> cells = CellArrays(mesh, fields);
+  WriteAtomically(path, [&](std::ostream& os) {
+    if (ext == ".vtk")
+      WriteLegacy(os, mesh, cells);
+    else if (binary)
+      WriteXmlBinary(os, mesh, cells);
+    else
+      WriteXml(os, mesh, cells);
+  });
+}
+
+void WritePvd(const std::vector<PvdEntry>& entries, const std::filesystem::path& path) {
+  if (path.extension() != ".pvd") detail::Fail("path", path.string(), "the extension must be .pvd");
+  std::set<double> seen;
+  for (std::size_t i = 0; i < entries.size(); ++i) {
+    const std::string field = std::string("entries[").append(std::to_string(i)).append("]");
+    if (!std::isfinite(entries[i].timestep))
+      detail::Fail(field + ".timestep", entries[i].timestep, "must be finite");
+    if (!seen.insert(entries[i].timestep).second)
+      detail::Fail(field + ".timestep", entries[i].timestep,
+                   "is repeated: ParaView keeps one file per timestep");
+  }
+  WriteAtomically(path, [&](std::ostream& os) {
+    os << "<?xml version=\"1.0\"?>\n"
+          "<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
+          "  <Collection>\n";
+    for (const PvdEntry& e : entries)
+      os << "    <DataSet timestep=\"" << Shortest(e.timestep) << "\" group=\"\" part=\"0\" file=\""
+         << XmlAttribute(e.file.generic_string()) << "\"/>\n";
+    os << "  </Collection>\n</VTKFile>\n";
+  });
 }
 
 }  // namespace aero
