@@ -248,7 +248,8 @@ std::string Case::Summary() const {
   out << "  coupling: " << ToString(coupling.mode) << ", at most " << coupling.max_iterations
       << " passes, tolerance " << Num(coupling.tolerance) << "\n";
   out << "  output: " << output.dir.string() << " ("
-      << (output.vtk_format == VtkFormat::kVtu ? "vtu" : "vtk") << ")\n";
+      << (output.vtk_format == VtkFormat::kVtu ? "vtu" : "vtk")
+      << (output.vtk_encoding == aero::VtkEncoding::kBinaryAppended ? ", binary" : "") << ")\n";
   return out.str();
 }
 
