@@ -1,4 +1,4 @@
-// aerocouple geometry [CASE] [-o DIR] [--format vtu|vtk]
+// aerocouple geometry [CASE] [-o DIR] [--format vtu|vtk] [--vtk-format ascii|binary]
 // Loads a case (or the built-in wrap-around-fin missile), panels its configuration, checks the mesh
 // and writes DIR/surface.vtu (or .vtk) for ParaView and DIR/geometry.json, then prints a summary.
 // Nothing is written for a bad case: the case is loaded and paneled before any file is touched,
@@ -22,6 +22,7 @@
 #include "couple/error.hpp"
 #include "couple/output.hpp"
 #include "terminal.hpp"
+#include "vtk_options.hpp"
 
 namespace aerocouple_cli {
 namespace {
@@ -30,9 +31,10 @@ namespace fs = std::filesystem;
 using Json = nlohmann::ordered_json;
 
 struct GeometryArgs {
-  std::string case_file;  ///< empty: the built-in case
-  std::string out_dir;    ///< empty: the case's output.dir
-  std::string format;     ///< empty: the case's output.format
+  std::string case_file;   ///< empty: the built-in case
+  std::string out_dir;     ///< empty: the case's output.dir
+  std::string format;      ///< empty: the case's output.format
+  std::string vtk_format;  ///< ascii | binary; empty: the case's output.vtk_format
 };
 
 const char* KindName(aero::ComponentKind kind) {
@@ -62,6 +64,7 @@ int RunGeometry(const GeometryArgs& args) {
   couple::VtkFormat format = c.output.vtk_format;
   if (args.format == "vtu") format = couple::VtkFormat::kVtu;
   if (args.format == "vtk") format = couple::VtkFormat::kVtk;
+  const aero::VtkOptions vtk = VtkOptionsFor(args.vtk_format, c, format);
   // -o is the user's own choice and may name any folder; the case's output.dir must stay inside the
   // working directory.
   const fs::path dir = args.out_dir.empty() ? couple::CheckedOutputDir(c) : fs::path(args.out_dir);
@@ -146,7 +149,7 @@ int RunGeometry(const GeometryArgs& args) {
   fs::create_directories(dir);
   const fs::path surface =
       dir / (format == couple::VtkFormat::kVtu ? "surface.vtu" : "surface.vtk");
-  aero::WriteVtk(mesh, {}, surface);
+  aero::WriteVtk(mesh, {}, surface, vtk);
   const fs::path json_path = dir / "geometry.json";
   couple::WriteFileAtomically(json_path, json.dump(2) + "\n");
 
@@ -197,6 +200,7 @@ void AddGeometryCommand(CLI::App& app, Action& action) {
                   "surface file format (default: the case's "
                   "output.format, else vtu)")
       ->check(CLI::IsMember({"vtu", "vtk"}));
+  AddVtkFormatOption(*cmd, args->vtk_format);
   cmd->footer("Exit status: 0 success, 2 bad case file or geometry, 1 other failure.");
   cmd->callback([args, &action] { action = [args] { return RunGeometry(*args); }; });
 }

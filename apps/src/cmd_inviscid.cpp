@@ -1,11 +1,12 @@
-// aerocouple inviscid [CASE] [-o DIR]
+// aerocouple inviscid [CASE] [-o DIR] [--vtk-format ascii|binary]
 // Panel-method (inviscid) analysis of a case: for every Mach number of the case one matrix, every
 // (alpha, beta) as a right-hand side. Writes into DIR: results.csv (Missile DATCOM column names),
 // results.json (also per component, reference values, solver summaries), and per (Mach, alpha,
 // beta) surface_<mach>_<alpha>[_<beta>].csv and .vtu/.vtk with Cp, velocity, local Mach and
-// singularity strengths. Mach numbers the solver refuses (transonic band, a regime not built) are
-// reported on stderr and in results.json, never written as numbers. Files are written only after
-// every solve finished, each through a temporary name and a rename.
+// singularity strengths, and surface.pvd stepping through those surfaces in ParaView. Mach numbers
+// the solver refuses (transonic band, a regime not built) are reported on stderr and in
+// results.json, never written as numbers. Files are written only after every solve finished, each
+// through a temporary name and a rename.
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <filesystem>
@@ -25,6 +26,7 @@
 #include "couple/coupler.hpp"
 #include "couple/output.hpp"
 #include "terminal.hpp"
+#include "vtk_options.hpp"
 
 namespace aerocouple_cli {
 namespace {
@@ -34,8 +36,9 @@ using Json = nlohmann::ordered_json;
 constexpr double kRadToDeg = 57.29577951308232;
 
 struct InviscidArgs {
-  std::string case_file;  ///< empty: the built-in case
-  std::string out_dir;    ///< empty: the case's output.dir
+  std::string case_file;   ///< empty: the built-in case
+  std::string out_dir;     ///< empty: the case's output.dir
+  std::string vtk_format;  ///< ascii | binary; empty: the case's output.vtk_format
 };
 
 std::string G(double v, int digits = 10) {
@@ -63,6 +66,7 @@ int RunInviscid(const InviscidArgs& args) {
   // -o is the user's own choice and may name any folder; the case's output.dir must stay inside the
   // working directory.
   const fs::path dir = args.out_dir.empty() ? couple::CheckedOutputDir(c) : fs::path(args.out_dir);
+  const aero::VtkOptions vtk = VtkOptionsFor(args.vtk_format, c, c.output.vtk_format);
   const aero::Mesh mesh = aero::MakeMesh(c.configuration, c.mesh);
   std::vector<Solved> solved;
   Json skipped = Json::array();
@@ -190,10 +194,16 @@ int RunInviscid(const InviscidArgs& args) {
   fs::create_directories(dir);
   couple::WriteFileAtomically(dir / "results.csv", csv.str());
   couple::WriteFileAtomically(dir / "results.json", json.dump(2) + "\n");
+  // The collection steps through the surfaces in table order; its timestep is the row number,
+  // as one Mach number has several attitudes (the file names say which).
+  std::vector<aero::PvdEntry> series;
   for (const SurfaceFile& f : surfaces) {
     couple::WriteFileAtomically(f.csv, f.text);
-    if (c.output.write_vtk) aero::WriteVtk(mesh, f.fields, f.vtk);
+    if (!c.output.write_vtk) continue;
+    aero::WriteVtk(mesh, f.fields, f.vtk, vtk);
+    AddToSeries(series, static_cast<double>(&f - surfaces.data()), f.vtk.filename());
   }
+  if (c.output.write_vtk) aero::WritePvd(series, dir / "surface.pvd");
   std::cout << "inviscid: " << solved.size() << " Mach number(s) solved, " << skipped.size()
             << " skipped; " << rows.size() << " rows in " << (dir / "results.csv").string() << "\n";
   return solved.empty() ? kExitBadInput : kExitOk;
@@ -211,6 +221,7 @@ void AddInviscidCommand(CLI::App& app, Action& action) {
   cmd->add_option("-o,--output", args->out_dir,
                   "output folder (default: the case's output.dir; that one must stay inside the "
                   "working folder, this one may be any folder)");
+  AddVtkFormatOption(*cmd, args->vtk_format);
   cmd->callback([args, &action] { action = [args] { return RunInviscid(*args); }; });
 }
 

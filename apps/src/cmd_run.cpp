@@ -3,6 +3,7 @@
 //   results.csv    one row per Mach x alpha x beta (coefficients, drag build-up, passes, flags)
 //   results.json   the same, per component, with the coupling history and the reference values
 //   surface_<M>.vtu/.vtk  per Mach: Cp, Cf, delta*, transpiration v_n/U for every attitude
+//   surface.pvd    those surfaces as one ParaView series, the time being the Mach number
 //   cd_vs_mach.{png,svg}, cp_x.{png,svg}, cf_x.{png,svg}  (+ .dat/.gp next to them)
 //   run.json       what the run planned and finished; checkpoint/<k>.json  each finished Mach
 //                  number exactly, for --resume (which keeps them and computes the rest)
@@ -37,6 +38,7 @@
 #include "couple/version.hpp"
 #include "progress.hpp"
 #include "terminal.hpp"
+#include "vtk_options.hpp"
 
 namespace aerocouple_cli {
 namespace {
@@ -56,6 +58,7 @@ struct RunArgs {
   bool quiet = false;
   bool overwrite = false;
   bool resume = false;
+  std::string vtk_format;  ///< ascii | binary; empty: the case's output.vtk_format
 };
 
 std::string Fmt(const char* f, double v) {
@@ -240,8 +243,9 @@ Json ResultsJson(const couple::SweepResult& r, const couple::Case& c) {
   return j;
 }
 
-void WriteSurface(const couple::Coupler& coupler, const couple::MachResult& m,
-                  const fs::path& path) {
+// Returns whether the file was written: a Mach number without a surface of any point has none.
+bool WriteSurface(const couple::Coupler& coupler, const couple::MachResult& m, const fs::path& path,
+                  const aero::VtkOptions& vtk) {
   std::vector<aero::PanelField> fields;
   for (const auto& p : m.points) {
     if (!p.ok || p.surface.cp.size() == 0) continue;
@@ -254,7 +258,9 @@ void WriteSurface(const couple::Coupler& coupler, const couple::MachResult& m,
     add("delta_star", p.surface.delta_star);
     add("vn_over_U", p.surface.vn);
   }
-  if (!fields.empty()) aero::WriteVtk(coupler.mesh(), fields, path);
+  if (fields.empty()) return false;
+  aero::WriteVtk(coupler.mesh(), fields, path, vtk);
+  return true;
 }
 
 void WritePlots(const couple::SweepResult& r, const couple::Case& c, const fs::path& dir,
@@ -534,6 +540,7 @@ int Run(const RunArgs& args) {
   opt.meridians = args.meridians;
   opt.threads = args.threads;
   opt.Validate();
+  const aero::VtkOptions vtk = VtkOptionsFor(args.vtk_format, c, c.output.vtk_format);
   // -o is the user's own choice and may name any folder; the case's output.dir must stay inside the
   // working directory.
   const fs::path dir = args.out_dir.empty() ? couple::CheckedOutputDir(c) : fs::path(args.out_dir);
@@ -705,8 +712,14 @@ int Run(const RunArgs& args) {
     const couple::Coupler coupler(c,
                                   opt);  // the same mesh (deterministic); cheap next to the sweep
     const std::string ext = c.output.vtk_format == couple::VtkFormat::kVtk ? ".vtk" : ".vtu";
-    for (const auto& m : result.machs)
-      if (m.ok) WriteSurface(coupler, m, dir / ("surface_" + Fmt("%.2f", m.mach) + ext));
+    // The collection is built from the sweep's results, not from the folder, so a resumed run
+    // lists the same files as an uninterrupted one and never a stale file of an earlier run.
+    std::vector<aero::PvdEntry> series;
+    for (const auto& m : result.machs) {
+      const std::string name = std::string("surface_").append(Fmt("%.2f", m.mach)).append(ext);
+      if (m.ok && WriteSurface(coupler, m, dir / name, vtk)) AddToSeries(series, m.mach, name);
+    }
+    aero::WritePvd(series, dir / "surface.pvd");
   }
   if (!args.no_plots) WritePlots(result, c, dir, args.quiet);
   // The transonic fill may have given band points numbers after their Mach number was recorded.
@@ -750,7 +763,8 @@ void AddRunCommand(CLI::App& app, Action& action) {
   cmd->add_option("--threads", args->threads, "worker threads (0: all cores)")
       ->check(CLI::NonNegativeNumber);
   cmd->add_flag("--no-plots", args->no_plots, "do not write the plots");
-  cmd->add_flag("--no-vtk", args->no_vtk, "do not write the surface VTK files");
+  cmd->add_flag("--no-vtk", args->no_vtk, "do not write the surface VTK files (nor surface.pvd)");
+  AddVtkFormatOption(*cmd, args->vtk_format);
   cmd->add_flag("-q,--quiet", args->quiet, "no progress bar and no summary");
   cmd->add_flag("--overwrite", args->overwrite,
                 "write into a folder that holds the results of another case (its run.json "

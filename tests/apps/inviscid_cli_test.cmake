@@ -40,6 +40,12 @@ expect_file(${WORK_DIR}/out/results.json)
 expect_file(${WORK_DIR}/out/surface_0.3_0.csv)
 expect_file(${WORK_DIR}/out/surface_0.3_4.csv)
 expect_file(${WORK_DIR}/out/surface_0.3_4.vtu)
+# surface.pvd steps through the two surfaces written, in table order.
+file(READ ${WORK_DIR}/out/surface.pvd pvd)
+string(REGEX MATCHALL "timestep=\"[^\"]*\" group=\"\" part=\"0\" file=\"[^\"]*\"" datasets "${pvd}")
+if(NOT datasets STREQUAL "timestep=\"0\" group=\"\" part=\"0\" file=\"surface_0.3_0.vtu\";timestep=\"1\" group=\"\" part=\"0\" file=\"surface_0.3_4.vtu\"")
+  message(FATAL_ERROR "surface.pvd does not list the two surfaces:\n${pvd}")
+endif()
 file(STRINGS ${WORK_DIR}/out/results.csv lines)
 list(GET lines 0 header)
 if(NOT header STREQUAL "mach,alpha_deg,beta_deg,CN,CM,CA,CY,CLN,CLL,CL,CD,XCP,CNA,CMA,CYB,CLNB,CLLB")
@@ -67,6 +73,13 @@ if(area LESS 0.00785 OR area GREATER 0.00786)
 endif()
 file(STRINGS ${WORK_DIR}/out/surface_0.3_4.csv surf LIMIT_COUNT 1)
 expect_contains("${surf}" "x,y,z,nx,ny,nz,area,component,cp,u,v,w,local_mach" "surface csv header")
+
+# --vtk-format binary: the same surfaces as raw appended data; a bad value is exit 2 naming it.
+run_cli(0 bin inviscid ${WORK_DIR}/small.yaml -o ${WORK_DIR}/out_bin --vtk-format binary)
+file(STRINGS ${WORK_DIR}/out_bin/surface_0.3_4.vtu bin_tags REGEX "AppendedData")
+expect_contains("${bin_tags}" "<AppendedData encoding=\"raw\">" "inviscid --vtk-format binary")
+run_cli(2 badvtk inviscid ${WORK_DIR}/small.yaml -o ${WORK_DIR}/out_badvtk --vtk-format text)
+expect_contains("${badvtk_ERR}" "--vtk-format" "a bad --vtk-format names the option")
 
 # A broken case: exit 2, nothing written.
 file(WRITE ${WORK_DIR}/bad.yaml "name: bad\nbody: {diameter: -1}\n")

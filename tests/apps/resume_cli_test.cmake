@@ -1,6 +1,6 @@
 # run --resume continues a run in its folder: a run stopped by SIGTERM, or killed outright, and
-# then resumed (once more interrupted in between) writes the same results.csv, results.json points
-# and surface files as one uninterrupted run. The refusals: --overwrite with it, a folder without
+# then resumed (once more interrupted in between) writes the same results.csv, results.json points,
+# surface files and surface.pvd as one uninterrupted run. The refusals: --overwrite with it, a folder without
 # or with a damaged run.json, another case; a complete run has nothing to resume; a missing folder
 # gets a fresh run.
 include(${CMAKE_CURRENT_LIST_DIR}/cli_common.cmake)
@@ -42,7 +42,8 @@ function(expect_incomplete dir what)
 endfunction()
 
 # The files of <dir> match those of the uninterrupted run in A: results.csv byte for byte, the
-# points of results.json (the timings are left out: they are the runs' own), the surface files.
+# points of results.json (the timings are left out: they are the runs' own), the surface files and
+# their surface.pvd.
 function(expect_same_as_uninterrupted dir)
   file(READ ${WORK_DIR}/A/results.csv a_csv)
   file(READ ${WORK_DIR}/${dir}/results.csv b_csv)
@@ -75,6 +76,14 @@ function(expect_same_as_uninterrupted dir)
       message(FATAL_ERROR "${dir}: ${f} differs from the uninterrupted run's")
     endif()
   endforeach()
+  # surface.pvd (not a surface_* file) lists the same files at the same Mach numbers.
+  expect_file(${WORK_DIR}/${dir}/surface.pvd)
+  file(SHA256 ${WORK_DIR}/A/surface.pvd a_sum)
+  file(SHA256 ${WORK_DIR}/${dir}/surface.pvd b_sum)
+  if(NOT a_sum STREQUAL b_sum)
+    file(READ ${WORK_DIR}/${dir}/surface.pvd b_pvd)
+    message(FATAL_ERROR "${dir}: surface.pvd differs from the uninterrupted run's:\n${b_pvd}")
+  endif()
   file(READ ${WORK_DIR}/${dir}/run.json run)
   expect_contains("${run}" "\"complete\": true" "${dir}: the resumed run is complete")
   string(JSON done GET "${run}" done points)

@@ -15,6 +15,83 @@ run_cli(3 ok run small.yaml -o out --meridians 2 -q)
 foreach(f results.csv results.json surface_0.50.vtu surface_2.00.vtu)
   expect_file(${WORK_DIR}/out/${f})
 endforeach()
+# surface.pvd lists exactly the surface files written (the refused M = 1.0 has none), in sweep
+# order, the time being the Mach number.
+expect_file(${WORK_DIR}/out/surface.pvd)
+file(READ ${WORK_DIR}/out/surface.pvd pvd)
+string(REGEX MATCHALL "<DataSet timestep=\"[^\"]*\" group=\"\" part=\"0\" file=\"[^\"]*\"/>" datasets "${pvd}")
+set(listed "")
+set(steps "")
+foreach(d IN LISTS datasets)
+  string(REGEX REPLACE ".*file=\"([^\"]*)\".*" "\\1" f "${d}")
+  string(REGEX REPLACE ".*timestep=\"([^\"]*)\".*" "\\1" t "${d}")
+  list(APPEND listed ${f})
+  list(APPEND steps ${t})
+endforeach()
+file(GLOB written RELATIVE ${WORK_DIR}/out ${WORK_DIR}/out/surface_*.vtu)
+if(NOT listed STREQUAL "surface_0.50.vtu;surface_2.00.vtu" OR NOT written STREQUAL listed)
+  message(FATAL_ERROR "surface.pvd lists '${listed}', the folder has '${written}':\n${pvd}")
+endif()
+if(NOT steps STREQUAL "0.5;2")
+  message(FATAL_ERROR "surface.pvd timesteps '${steps}', expected the Mach numbers 0.5;2:\n${pvd}")
+endif()
+file(STRINGS ${WORK_DIR}/out/surface_0.50.vtu ascii_tags REGEX "AppendedData|component_names")
+expect_contains("${ascii_tags}" "component_names" "the components named in the surface file")
+if(ascii_tags MATCHES "AppendedData")
+  message(FATAL_ERROR "the default surface files are ASCII, yet one has appended data")
+endif()
+
+# The case key output.vtk_format: binary gives raw appended surface files; --vtk-format ascii
+# overrides it.
+file(WRITE ${WORK_DIR}/bin.yaml
+"name: small ogive-cylinder, binary surfaces
+body: {diameter: 0.1, nose: {shape: tangent_ogive, length: 0.3}, sections: [{shape: cylinder, length: 0.7}]}
+flow: {mach: [2.0], alpha_deg: [0], beta_deg: [0], altitude: 0, transition: turbulent}
+mesh: {body_rings: 30, panels_per_ring: 8}
+coupling: {mode: pressure}
+output: {vtk_format: binary}
+")
+run_cli(0 bin run bin.yaml -o out_bin --meridians 1 -q --no-plots)
+file(STRINGS ${WORK_DIR}/out_bin/surface_2.00.vtu bin_tags REGEX "AppendedData|header_type")
+expect_contains("${bin_tags}" "<AppendedData encoding=\"raw\">" "output.vtk_format: binary")
+expect_contains("${bin_tags}" "header_type=\"UInt64\"" "output.vtk_format: binary")
+run_cli(0 bin_ascii run bin.yaml -o out_bin_ascii --meridians 1 -q --no-plots --vtk-format ascii)
+file(STRINGS ${WORK_DIR}/out_bin_ascii/surface_2.00.vtu override_tags REGEX "AppendedData")
+if(override_tags)
+  message(FATAL_ERROR "--vtk-format ascii must override output.vtk_format: binary")
+endif()
+file(SIZE ${WORK_DIR}/out_bin/surface_2.00.vtu bin_size)
+file(SIZE ${WORK_DIR}/out_bin_ascii/surface_2.00.vtu ascii_size)
+if(NOT bin_size LESS ascii_size)
+  message(FATAL_ERROR "binary surface ${bin_size} bytes, ASCII ${ascii_size}: expected smaller")
+endif()
+
+# A bad --vtk-format is refused by the parser (exit 2, the option named) before any computing; so
+# is a bad output.vtk_format (the key named), and binary with the legacy format.
+run_cli(2 badvtk run small.yaml -o out_badvtk -q --vtk-format base64)
+expect_contains("${badvtk_ERR}" "--vtk-format" "a bad --vtk-format names the option")
+file(WRITE ${WORK_DIR}/badkey.yaml
+"body: {diameter: 0.1, nose: {shape: cone, length: 0.3}}
+output: {vtk_format: hex}
+")
+run_cli(2 badkey run badkey.yaml -o out_badkey -q)
+expect_contains("${badkey_ERR}" "output.vtk_format" "a bad output.vtk_format names the key")
+file(WRITE ${WORK_DIR}/legacy.yaml
+"body: {diameter: 0.1, nose: {shape: cone, length: 0.3}}
+output: {format: vtk}
+")
+run_cli(2 legacybin run legacy.yaml -o out_legacybin -q --vtk-format binary)
+expect_contains("${legacybin_ERR}" "--vtk-format = binary" "binary with the legacy format")
+foreach(d out_badvtk out_badkey out_legacybin)
+  if(EXISTS ${WORK_DIR}/${d})
+    message(FATAL_ERROR "refused input must write nothing, but ${d} exists")
+  endif()
+endforeach()
+
+run_cli(0 runhelp run --help)
+expect_contains("${runhelp_OUT}" "--vtk-format" "run --help")
+expect_contains("${runhelp_OUT}" "ParaView reads both" "run --help")
+
 file(READ ${WORK_DIR}/out/results.csv csv)
 expect_contains("${csv}"
   "mach,alpha_deg,beta_deg,CN,CM,CA,CY,CLN,CLL,CL,CD,XCP,CNA,CMA,CYB,CLNB,CLLB,CD_pressure,CD_friction,CD_base,CD0,CN_viscous,iterations,flags"
