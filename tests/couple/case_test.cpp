@@ -190,6 +190,25 @@ TEST(CaseOptions, DefaultsAreValid) {
   EXPECT_NO_THROW(couple::TransonicBand{}.Validate());
 }
 
+TEST(OutputOptions, VtkFormatChoosesTheVtuEncodingAndRefusesOtherValues) {
+  const std::string body = "body: {diameter: 0.1, nose: {shape: cone, length: 0.3}}\n";
+  EXPECT_EQ(couple::LoadCaseFromString(body, "default").output.vtk_encoding,
+            aero::VtkEncoding::kAscii);
+  EXPECT_EQ(couple::LoadCaseFromString(body + "output: {vtk_format: binary}\n", "binary")
+                .output.vtk_encoding,
+            aero::VtkEncoding::kBinaryAppended);
+  EXPECT_EQ(couple::LoadCaseFromString(body + "output: {vtk_format: ascii}\n", "ascii")
+                .output.vtk_encoding,
+            aero::VtkEncoding::kAscii);
+  try {
+    couple::LoadCaseFromString(body + "output: {vtk_format: base64}\n", "bad");
+    FAIL() << "no error";
+  } catch (const couple::CaseError& e) {
+    EXPECT_EQ(e.key(), "output.vtk_format");
+    EXPECT_TRUE(Contains(e.what(), "binary")) << e.what();  // the choices are named
+  }
+}
+
 TEST(FlowConditions, RejectsNegativeMachNamingTheField) {
   couple::FlowConditions flow;
   flow.mach = {0.5, -1.0};
