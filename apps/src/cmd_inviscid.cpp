@@ -1,11 +1,12 @@
-// aerocouple inviscid [CASE] [-o DIR]
+// aerocouple inviscid [CASE] [-o DIR] [--vtk-format ascii|binary]
 // Panel-method (inviscid) analysis of a case: for every Mach number of the case one matrix, every
 // (alpha, beta) as a right-hand side. Writes into DIR: results.csv (Missile DATCOM column names),
 // results.json (also per component, reference values, solver summaries), and per (Mach, alpha,
 // beta) surface_<mach>_<alpha>[_<beta>].csv and .vtu/.vtk with Cp, velocity, local Mach and
-// singularity strengths. Mach numbers the solver refuses (transonic band, a regime not built) are
-// reported on stderr and in results.json, never written as numbers. Files are written only after
-// every solve finished, each through a temporary name and a rename.
+// singularity strengths, and surface.pvd stepping through those surfaces in ParaView. Mach numbers
+// the solver refuses (transonic band, a regime not built) are reported on stderr and in
+// results.json, never written as numbers. Files are written only after every solve finished, each
+// through a temporary name and a rename.
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <filesystem>
@@ -26,6 +27,7 @@
 #include "couple/output.hpp"
 #include "memory_guard.hpp"
 #include "terminal.hpp"
+#include "vtk_options.hpp"
 
 namespace aerocouple_cli {
 namespace {
@@ -38,6 +40,7 @@ struct InviscidArgs {
   std::string case_file;   ///< empty: the built-in case
   std::string out_dir;     ///< empty: the case's output.dir
   std::string max_memory;  ///< empty: the system's available memory
+  std::string vtk_format;  ///< ascii | binary; empty: the case's output.vtk_format
 };
 
 std::string G(double v, int digits = 10) {
@@ -70,6 +73,7 @@ int RunInviscid(const InviscidArgs& args) {
     panel_only.mode = couple::CouplingMode::kInviscid;
     if (const auto refused = CheckMemory(c, panel_only, args.max_memory, false)) return *refused;
   }
+  const aero::VtkOptions vtk = VtkOptionsFor(args.vtk_format, c, c.output.vtk_format);
   const aero::Mesh mesh = aero::MakeMesh(c.configuration, c.mesh);
   std::vector<Solved> solved;
   Json skipped = Json::array();
@@ -197,10 +201,16 @@ int RunInviscid(const InviscidArgs& args) {
   fs::create_directories(dir);
   couple::WriteFileAtomically(dir / "results.csv", csv.str());
   couple::WriteFileAtomically(dir / "results.json", json.dump(2) + "\n");
+  // The collection steps through the surfaces in table order; its timestep is the row number,
+  // as one Mach number has several attitudes (the file names say which).
+  std::vector<aero::PvdEntry> series;
   for (const SurfaceFile& f : surfaces) {
     couple::WriteFileAtomically(f.csv, f.text);
-    if (c.output.write_vtk) aero::WriteVtk(mesh, f.fields, f.vtk);
+    if (!c.output.write_vtk) continue;
+    aero::WriteVtk(mesh, f.fields, f.vtk, vtk);
+    AddToSeries(series, static_cast<double>(&f - surfaces.data()), f.vtk.filename());
   }
+  if (c.output.write_vtk) aero::WritePvd(series, dir / "surface.pvd");
   std::cout << "inviscid: " << solved.size() << " Mach number(s) solved, " << skipped.size()
             << " skipped; " << rows.size() << " rows in " << (dir / "results.csv").string() << "\n";
   return solved.empty() ? kExitBadInput : kExitOk;
@@ -219,6 +229,7 @@ void AddInviscidCommand(CLI::App& app, Action& action) {
                   "output folder (default: the case's output.dir; that one must stay inside the "
                   "working folder, this one may be any folder)");
   cmd->add_option("--max-memory", args->max_memory, kMaxMemoryHelp)->type_name("SIZE");
+  AddVtkFormatOption(*cmd, args->vtk_format);
   cmd->callback([args, &action] { action = [args] { return RunInviscid(*args); }; });
 }
 
