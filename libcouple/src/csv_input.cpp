@@ -85,10 +85,16 @@ std::optional<double> CsvInput::Number(std::size_t r, const std::string& name) c
 
 CsvInput ReadCsvInput(const std::filesystem::path& path, const std::vector<std::string>& allowed,
                       const std::vector<std::string>& required) {
-  CsvInput in;
-  in.file = path.string();
   std::ifstream stream(path);
-  if (!stream) throw std::runtime_error(in.file + ": cannot be opened");
+  if (!stream) throw std::runtime_error(path.string() + ": cannot be opened");
+  return ReadCsvInput(stream, path.string(), allowed, required);
+}
+
+CsvInput ReadCsvInput(std::istream& stream, const std::string& file,
+                      const std::vector<std::string>& allowed,
+                      const std::vector<std::string>& required) {
+  CsvInput in;
+  in.file = file;
   std::string line;
   int line_no = 0;
   bool have_header = false;

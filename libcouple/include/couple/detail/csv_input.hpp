@@ -7,6 +7,7 @@
 // Not part of the stable API (namespace detail), but installed: libcouple's validation suite and
 // the aerocouple program share it, so that every CSV input is held to the same rules.
 #include <filesystem>
+#include <istream>
 #include <map>
 #include <optional>
 #include <string>
@@ -36,6 +37,11 @@ struct COUPLE_EXPORT CsvInput {
 /// Reads `path`. `allowed` lists the accepted column names, `required` those that must be there.
 /// Throws std::runtime_error with "file:line: what" on any problem.
 COUPLE_EXPORT CsvInput ReadCsvInput(const std::filesystem::path& path,
+                                    const std::vector<std::string>& allowed,
+                                    const std::vector<std::string>& required);
+
+/// As above, from a stream already open; `file` stands for the file name in messages.
+COUPLE_EXPORT CsvInput ReadCsvInput(std::istream& stream, const std::string& file,
                                     const std::vector<std::string>& allowed,
                                     const std::vector<std::string>& required);
 
