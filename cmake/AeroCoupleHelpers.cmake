@@ -22,6 +22,20 @@ if(AEROCOUPLE_SANITIZE)
   endif()
 endif()
 
+# libFuzzer exists only in clang. Every target is instrumented for coverage (fuzzer-no-link) so
+# that the fuzzers see into the libraries' code, not just their own; the libFuzzer runtime and
+# main() are linked into the fuzz targets alone (tests/fuzz).
+if(AEROCOUPLE_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "AEROCOUPLE_FUZZ=ON needs clang++ (libFuzzer), not "
+      "${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER}: configure a fresh build directory with "
+      "-DCMAKE_CXX_COMPILER=clang++ (or CXX=clang++).")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+    -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 # Declares library `name` (aero, bl, couple): sources from lib<name>/src, public headers in
 # lib<name>/include/<name>, an export header, an alias <name>::<name> and install rules with a
 # <name>Config.cmake that finds the listed dependencies again (find_dependency).
