@@ -4,8 +4,10 @@
 #   bash scripts/bootstrap.sh run        the main job: Mach sweep of the built-in example missile -> results/
 #   bash scripts/bootstrap.sh test       the whole test suite (ctest)
 #   bash scripts/bootstrap.sh sanitize   the whole test suite in an ASan + UBSan build
+#   bash scripts/bootstrap.sh fuzz       the fuzzers (tests/fuzz), a fixed number of inputs each
 #   bash scripts/bootstrap.sh build      set-up and build only
-# Environment: BUILD_DIR (default build, or build-asan for sanitize), JOBS (default 2), CXX.
+# Environment: BUILD_DIR (default build, build-asan for sanitize, build-fuzz for fuzz), JOBS
+# (default 2), CXX (fuzz always uses clang++: libFuzzer is clang's).
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$here"
@@ -16,12 +18,21 @@ bash scripts/install-deps.sh
 
 case "$what" in
   sanitize) build_dir="${BUILD_DIR:-build-asan}"; extra=(-DAEROCOUPLE_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo) ;;
+  # Only the fuzzers and the libraries they link are configured and built: no tests, no program.
+  # -O1 with line tables only: the instrumented libraries, the bulk of this mode's time, build
+  # far faster than at -O2 -g, and a report still names file and line.
+  fuzz) build_dir="${BUILD_DIR:-build-fuzz}"
+    extra=(-DCMAKE_CXX_COMPILER=clang++ -DAEROCOUPLE_FUZZ=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo
+      "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -gline-tables-only -DNDEBUG"
+      -DAEROCOUPLE_BUILD_TESTS=OFF -DAEROCOUPLE_BUILD_APPS=OFF -DAEROCOUPLE_INSTALL=OFF) ;;
   run|test|build) build_dir="${BUILD_DIR:-build}"; extra=(-DCMAKE_BUILD_TYPE=Release) ;;
-  *) echo "usage: bash scripts/bootstrap.sh run|test|sanitize|build" >&2; exit 2 ;;
+  *) echo "usage: bash scripts/bootstrap.sh run|test|sanitize|fuzz|build" >&2; exit 2 ;;
 esac
 
 cmake -S . -B "$build_dir" "${extra[@]}" -DAEROCOUPLE_WERROR=ON
-cmake --build "$build_dir" -j"$jobs"
+targets=()
+[ "$what" = fuzz ] && targets=(--target fuzzers)
+cmake --build "$build_dir" -j"$jobs" "${targets[@]}"
 
 case "$what" in
   run)
@@ -43,5 +54,11 @@ case "$what" in
     [ "$what" = sanitize ] &&
       skip=(-LE validation -E 'SourceDoubletSearsHaackOverTheWholeLengthAtMachTwo$')
     ctest --test-dir "$build_dir" --output-on-failure -j"$jobs" --timeout 900 "${skip[@]}"
+    ;;
+  fuzz)
+    # A finding is a failed test; the input that triggered it is left in build-fuzz/tests/fuzz/.
+    export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1}"
+    export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
+    ctest --test-dir "$build_dir" --output-on-failure -j"$jobs" -L fuzz
     ;;
 esac
