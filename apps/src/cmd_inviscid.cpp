@@ -21,6 +21,7 @@
 #include "aero/mesh.hpp"
 #include "aero/solver.hpp"
 #include "aero/vtk.hpp"
+#include "columns.hpp"
 #include "commands.hpp"
 #include "couple/case.hpp"
 #include "couple/coupler.hpp"
@@ -37,10 +38,11 @@ using Json = nlohmann::ordered_json;
 constexpr double kRadToDeg = 57.29577951308232;
 
 struct InviscidArgs {
-  std::string case_file;   ///< empty: the built-in case
-  std::string out_dir;     ///< empty: the case's output.dir
-  std::string max_memory;  ///< empty: the system's available memory
-  std::string vtk_format;  ///< ascii | binary; empty: the case's output.vtk_format
+  std::string case_file;    ///< empty: the built-in case
+  std::string out_dir;      ///< empty: the case's output.dir
+  std::string max_memory;   ///< empty: the system's available memory
+  bool per_degree = false;  ///< derivatives of results.csv per degree
+  std::string vtk_format;   ///< ascii | binary; empty: the case's output.vtk_format
 };
 
 std::string G(double v, int digits = 10) {
@@ -120,7 +122,10 @@ int RunInviscid(const InviscidArgs& args) {
   // 2. Tables.
   const aero::ReferenceValues& ref = mesh.reference;
   std::ostringstream csv;
-  csv << "mach,alpha_deg,beta_deg,CN,CM,CA,CY,CLN,CLL,CL,CD,XCP,CNA,CMA,CYB,CLNB,CLLB\n";
+  csv << "mach,alpha_deg,beta_deg";
+  for (const auto& name : CoefficientColumns(args.per_degree)) csv << ',' << name;
+  csv << '\n';
+  const double per = DerivativeScale(args.per_degree);
   Json rows = Json::array(), solvers = Json::array();
   struct SurfaceFile {
     fs::path csv, vtk;
@@ -142,8 +147,8 @@ int RunInviscid(const InviscidArgs& args) {
       const auto& d = r.derivatives;
       const double a = r.attitude.alpha * kRadToDeg, b = r.attitude.beta * kRadToDeg;
       csv << G(s.mach) << ',' << G(a) << ',' << G(b);
-      for (double v : {t.CN, t.Cm, t.CA, t.CY, t.Cn, t.Cl, t.CL, t.CD, t.xcp, d.CN_alpha,
-                       d.Cm_alpha, d.CY_beta, d.Cn_beta, d.Cl_beta})
+      for (double v : {t.CN, t.Cm, t.CA, t.CY, t.Cn, t.Cl, t.CL, t.CD, t.xcp, d.CN_alpha * per,
+                       d.Cm_alpha * per, d.CY_beta * per, d.Cn_beta * per, d.Cl_beta * per})
         csv << ',' << G(v);
       csv << '\n';
       Json comps = Json::object();
@@ -229,6 +234,7 @@ void AddInviscidCommand(CLI::App& app, Action& action) {
                   "output folder (default: the case's output.dir; that one must stay inside the "
                   "working folder, this one may be any folder)");
   cmd->add_option("--max-memory", args->max_memory, kMaxMemoryHelp)->type_name("SIZE");
+  AddPerDegreeFlag(*cmd, args->per_degree);
   AddVtkFormatOption(*cmd, args->vtk_format);
   cmd->callback([args, &action] { action = [args] { return RunInviscid(*args); }; });
 }

@@ -28,6 +28,7 @@
 
 #include "aero/vtk.hpp"
 #include "checkpoint.hpp"
+#include "columns.hpp"
 #include "commands.hpp"
 #include "couple/case.hpp"
 #include "couple/coupler.hpp"
@@ -59,8 +60,9 @@ struct RunArgs {
   bool quiet = false;
   bool overwrite = false;
   bool resume = false;
-  std::string max_memory;  ///< empty: the system's available memory
-  std::string vtk_format;  ///< ascii | binary; empty: the case's output.vtk_format
+  std::string max_memory;   ///< empty: the system's available memory
+  bool per_degree = false;  ///< derivatives of results.csv per degree
+  std::string vtk_format;   ///< ascii | binary; empty: the case's output.vtk_format
 };
 
 std::string Fmt(const char* f, double v) {
@@ -87,13 +89,14 @@ double Cd0(const couple::MachResult& m) {
   return Nan();
 }
 
-couple::Table ResultsTable(const couple::SweepResult& r) {
+couple::Table ResultsTable(const couple::SweepResult& r, bool per_degree) {
   couple::Table t;
-  t.columns = {"mach", "alpha_deg",  "beta_deg",    "CN",          "CM",
-               "CA",   "CY",         "CLN",         "CLL",         "CL",
-               "CD",   "XCP",        "CNA",         "CMA",         "CYB",
-               "CLNB", "CLLB",       "CD_pressure", "CD_friction", "CD_base",
-               "CD0",  "CN_viscous", "iterations",  "flags",       "message"};
+  t.columns = {"mach", "alpha_deg", "beta_deg"};
+  for (const auto& name : CoefficientColumns(per_degree)) t.columns.push_back(name);
+  for (const char* name : {"CD_pressure", "CD_friction", "CD_base", "CD0", "CN_viscous",
+                           "iterations", "flags", "message"})
+    t.columns.emplace_back(name);
+  const double per = DerivativeScale(per_degree);
   for (const auto& m : r.machs) {
     const double cd0 = Cd0(m);
     for (const auto& p : m.points) {
@@ -112,11 +115,11 @@ couple::Table ResultsTable(const couple::SweepResult& r) {
                                  c.CL,
                                  p.drag.Total(),
                                  c.xcp,
-                                 d.CN_alpha,
-                                 d.Cm_alpha,
-                                 d.CY_beta,
-                                 d.Cn_beta,
-                                 d.Cl_beta,
+                                 d.CN_alpha * per,
+                                 d.Cm_alpha * per,
+                                 d.CY_beta * per,
+                                 d.Cn_beta * per,
+                                 d.Cl_beta * per,
                                  p.drag.cd_pressure,
                                  p.drag.FrictionTotal(),
                                  p.drag.cd_base};
@@ -679,7 +682,8 @@ int Run(const RunArgs& args) {
           for (const auto& f : finished)
             if (f) partial.machs.push_back(*f);
           count_finished();
-          couple::WriteCsv(dir / "results.csv", ResultsTable(partial), partial_csv);
+          couple::WriteCsv(dir / "results.csv", ResultsTable(partial, args.per_degree),
+                           partial_csv);
           WriteRunRecord(dir, record);
           if (!m.ok) {
             warn(TerminalSafe("M = " + Fmt("%g", m.mach) + ": no result: " + m.message));
@@ -709,7 +713,7 @@ int Run(const RunArgs& args) {
         for (const auto& p : m.points) ++(p.ok ? record.points_done : record.points_failed);
       couple::CsvOptions csv;
       csv.non_finite = couple::NonFinitePolicy::kBlank;
-      couple::WriteCsv(dir / "results.csv", ResultsTable(result), csv);
+      couple::WriteCsv(dir / "results.csv", ResultsTable(result, args.per_degree), csv);
       couple::WriteFileAtomically(dir / "results.json", ResultsJson(result, c).dump(2) + "\n");
       WriteRunRecord(dir, record);
       std::cerr << "interrupted by " << record.interrupted_by << ": " << result.machs.size()
@@ -723,7 +727,7 @@ int Run(const RunArgs& args) {
   couple::CsvOptions csv;
   csv.non_finite =
       couple::NonFinitePolicy::kBlank;  // failed rows: blank numbers, reason in flags/message
-  couple::WriteCsv(dir / "results.csv", ResultsTable(result), csv);
+  couple::WriteCsv(dir / "results.csv", ResultsTable(result, args.per_degree), csv);
   couple::WriteFileAtomically(dir / "results.json", ResultsJson(result, c).dump(2) + "\n");
   if (c.output.write_vtk && !args.no_vtk) {
     const couple::Coupler coupler(c,
@@ -783,6 +787,7 @@ void AddRunCommand(CLI::App& app, Action& action) {
   cmd->add_flag("--no-plots", args->no_plots, "do not write the plots");
   cmd->add_flag("--no-vtk", args->no_vtk, "do not write the surface VTK files (nor surface.pvd)");
   AddVtkFormatOption(*cmd, args->vtk_format);
+  AddPerDegreeFlag(*cmd, args->per_degree);
   cmd->add_flag("-q,--quiet", args->quiet, "no progress bar and no summary");
   cmd->add_flag("--overwrite", args->overwrite,
                 "write into a folder that holds the results of another case (its run.json "

@@ -94,7 +94,7 @@ expect_contains("${runhelp_OUT}" "ParaView reads both" "run --help")
 
 file(READ ${WORK_DIR}/out/results.csv csv)
 expect_contains("${csv}"
-  "mach,alpha_deg,beta_deg,CN,CM,CA,CY,CLN,CLL,CL,CD,XCP,CNA,CMA,CYB,CLNB,CLLB,CD_pressure,CD_friction,CD_base,CD0,CN_viscous,iterations,flags"
+  "mach,alpha_deg,beta_deg,CN,CM,CA,CY,CLN,CLL,CL,CD,XCP [l_ref],CNA [1/rad],CMA [1/rad],CYB [1/rad],CLNB [1/rad],CLLB [1/rad],CD_pressure,CD_friction,CD_base,CD0,CN_viscous,iterations,flags"
   "results.csv header")
 expect_contains("${csv}" "transonic_refused" "transonic Mach recorded")
 if(csv MATCHES "nan|inf")
