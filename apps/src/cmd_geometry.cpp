@@ -21,6 +21,7 @@
 #include "couple/case.hpp"
 #include "couple/error.hpp"
 #include "couple/output.hpp"
+#include "output_units.hpp"
 #include "terminal.hpp"
 #include "vtk_options.hpp"
 
@@ -31,10 +32,11 @@ namespace fs = std::filesystem;
 using Json = nlohmann::ordered_json;
 
 struct GeometryArgs {
-  std::string case_file;   ///< empty: the built-in case
-  std::string out_dir;     ///< empty: the case's output.dir
-  std::string format;      ///< empty: the case's output.format
-  std::string vtk_format;  ///< ascii | binary; empty: the case's output.vtk_format
+  std::string case_file;     ///< empty: the built-in case
+  std::string out_dir;       ///< empty: the case's output.dir
+  std::string format;        ///< empty: the case's output.format
+  std::string vtk_format;    ///< ascii | binary; empty: the case's output.vtk_format
+  std::string output_units;  ///< si | case; empty: si
 };
 
 const char* KindName(aero::ComponentKind kind) {
@@ -54,8 +56,6 @@ std::string Fixed(double v, int digits = 6) {
   std::snprintf(buf, sizeof buf, "%.*g", digits, v);
   return buf;
 }
-
-Json Vector(const Eigen::Vector3d& v) { return Json::array({v.x(), v.y(), v.z()}); }
 
 int RunGeometry(const GeometryArgs& args) {
   // 1. The case: from the file, or the built-in default.
@@ -130,10 +130,8 @@ int RunGeometry(const GeometryArgs& args) {
               {"base_radius_m", profile.base_radius()},
               {"wetted_area_m2", profile.WettedArea()},
               {"volume_m3", profile.Volume()}}},
-            {"reference",
-             {{"area_m2", ref.area},
-              {"length_m", ref.length},
-              {"moment_point_m", Vector(ref.moment_point)}}},
+            {"reference", ReferenceJson(ref, OutputUnitsFor(args.output_units, c))},
+            {"surface_length_unit", OutputUnitsFor(args.output_units, c).length},
             {"mesh_options",
              {{"body_rings", c.mesh.body_rings},
               {"panels_per_ring", c.mesh.panels_per_ring},
@@ -149,7 +147,7 @@ int RunGeometry(const GeometryArgs& args) {
   fs::create_directories(dir);
   const fs::path surface =
       dir / (format == couple::VtkFormat::kVtu ? "surface.vtu" : "surface.vtk");
-  aero::WriteVtk(mesh, {}, surface, vtk);
+  aero::WriteVtk(InUnits(mesh, OutputUnitsFor(args.output_units, c)), {}, surface, vtk);
   const fs::path json_path = dir / "geometry.json";
   couple::WriteFileAtomically(json_path, json.dump(2) + "\n");
 
@@ -201,6 +199,7 @@ void AddGeometryCommand(CLI::App& app, Action& action) {
                   "output.format, else vtu)")
       ->check(CLI::IsMember({"vtu", "vtk"}));
   AddVtkFormatOption(*cmd, args->vtk_format);
+  AddOutputUnitsOption(*cmd, args->output_units);
   cmd->footer("Exit status: 0 success, 2 bad case file or geometry, 1 other failure.");
   cmd->callback([args, &action] { action = [args] { return RunGeometry(*args); }; });
 }

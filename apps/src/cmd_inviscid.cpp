@@ -27,6 +27,7 @@
 #include "couple/coupler.hpp"
 #include "couple/output.hpp"
 #include "memory_guard.hpp"
+#include "output_units.hpp"
 #include "terminal.hpp"
 #include "vtk_options.hpp"
 
@@ -38,11 +39,12 @@ using Json = nlohmann::ordered_json;
 constexpr double kRadToDeg = 57.29577951308232;
 
 struct InviscidArgs {
-  std::string case_file;    ///< empty: the built-in case
-  std::string out_dir;      ///< empty: the case's output.dir
-  std::string max_memory;   ///< empty: the system's available memory
-  bool per_degree = false;  ///< derivatives of results.csv per degree
-  std::string vtk_format;   ///< ascii | binary; empty: the case's output.vtk_format
+  std::string case_file;     ///< empty: the built-in case
+  std::string out_dir;       ///< empty: the case's output.dir
+  std::string max_memory;    ///< empty: the system's available memory
+  bool per_degree = false;   ///< derivatives of results.csv per degree
+  std::string output_units;  ///< si | case; empty: si
+  std::string vtk_format;    ///< ascii | binary; empty: the case's output.vtk_format
 };
 
 std::string G(double v, int digits = 10) {
@@ -77,6 +79,8 @@ int RunInviscid(const InviscidArgs& args) {
   }
   const aero::VtkOptions vtk = VtkOptionsFor(args.vtk_format, c, c.output.vtk_format);
   const aero::Mesh mesh = aero::MakeMesh(c.configuration, c.mesh);
+  const OutputUnits units = OutputUnitsFor(args.output_units, c);
+  const aero::Mesh shown = InUnits(mesh, units);  // the surface files' geometry
   std::vector<Solved> solved;
   Json skipped = Json::array();
   // One boundary-condition form for all supersonic Mach numbers (steep noses: velocity).
@@ -169,7 +173,7 @@ int RunInviscid(const InviscidArgs& args) {
       aero::PanelField cp{"Cp", 1, {}}, cpl{"Cp_lower", 1, {}}, vel{"velocity", 3, {}},
           lm{"local_mach", 1, {}}, src{"source", 1, {}}, dbl{"doublet", 1, {}};
       for (Eigen::Index i = 0; i < n; ++i) {
-        const aero::Panel& p = mesh.panels[static_cast<std::size_t>(i)];
+        const aero::Panel& p = shown.panels[static_cast<std::size_t>(i)];
         sc << G(p.centroid.x()) << ',' << G(p.centroid.y()) << ',' << G(p.centroid.z()) << ','
            << G(p.normal.x()) << ',' << G(p.normal.y()) << ',' << G(p.normal.z()) << ','
            << G(p.area) << ',' << mesh.components[static_cast<std::size_t>(p.component)].name << ','
@@ -189,11 +193,8 @@ int RunInviscid(const InviscidArgs& args) {
   }
   Json json{{"case", c.name},
             {"source", c.source},
-            {"reference",
-             {{"area_m2", ref.area},
-              {"length_m", ref.length},
-              {"moment_point_m",
-               Json::array({ref.moment_point.x(), ref.moment_point.y(), ref.moment_point.z()})}}},
+            {"reference", ReferenceJson(ref, units)},
+            {"surface_length_unit", units.length},
             {"axes",
              "body: x nose->base, y starboard, z up; CM nose-up +, CLN nose-right +; derivatives "
              "per rad"},
@@ -212,7 +213,7 @@ int RunInviscid(const InviscidArgs& args) {
   for (const SurfaceFile& f : surfaces) {
     couple::WriteFileAtomically(f.csv, f.text);
     if (!c.output.write_vtk) continue;
-    aero::WriteVtk(mesh, f.fields, f.vtk, vtk);
+    aero::WriteVtk(shown, f.fields, f.vtk, vtk);
     AddToSeries(series, static_cast<double>(&f - surfaces.data()), f.vtk.filename());
   }
   if (c.output.write_vtk) aero::WritePvd(series, dir / "surface.pvd");
@@ -236,6 +237,7 @@ void AddInviscidCommand(CLI::App& app, Action& action) {
   cmd->add_option("--max-memory", args->max_memory, kMaxMemoryHelp)->type_name("SIZE");
   AddPerDegreeFlag(*cmd, args->per_degree);
   AddVtkFormatOption(*cmd, args->vtk_format);
+  AddOutputUnitsOption(*cmd, args->output_units);
   cmd->callback([args, &action] { action = [args] { return RunInviscid(*args); }; });
 }
 

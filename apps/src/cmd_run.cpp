@@ -38,6 +38,7 @@
 #include "couple/sweep.hpp"
 #include "couple/version.hpp"
 #include "memory_guard.hpp"
+#include "output_units.hpp"
 #include "progress.hpp"
 #include "terminal.hpp"
 #include "vtk_options.hpp"
@@ -60,9 +61,10 @@ struct RunArgs {
   bool quiet = false;
   bool overwrite = false;
   bool resume = false;
-  std::string max_memory;   ///< empty: the system's available memory
-  bool per_degree = false;  ///< derivatives of results.csv per degree
-  std::string vtk_format;   ///< ascii | binary; empty: the case's output.vtk_format
+  std::string max_memory;    ///< empty: the system's available memory
+  bool per_degree = false;   ///< derivatives of results.csv per degree
+  std::string output_units;  ///< si | case; empty: si
+  std::string vtk_format;    ///< ascii | binary; empty: the case's output.vtk_format
 };
 
 std::string Fmt(const char* f, double v) {
@@ -157,16 +159,13 @@ Json Coeffs(const aero::Coefficients& c) {
 // JSON has no NaN: non-finite numbers become null.
 Json Number(double v) { return std::isfinite(v) ? Json(v) : Json(nullptr); }
 
-Json ResultsJson(const couple::SweepResult& r, const couple::Case& c) {
+Json ResultsJson(const couple::SweepResult& r, const couple::Case& c, const OutputUnits& units) {
   Json j;
   j["case"] = c.name;
   j["source"] = c.source;
   j["coupling_mode"] = couple::ToString(r.mode);
-  j["reference"] = {
-      {"area_m2", r.reference.area},
-      {"length_m", r.reference.length},
-      {"moment_point_m",
-       {r.reference.moment_point.x(), r.reference.moment_point.y(), r.reference.moment_point.z()}}};
+  j["reference"] = ReferenceJson(r.reference, units);
+  j["surface_length_unit"] = units.length;
   j["panels"] = r.panels;
   j["boundary_layers"] = r.map_summary;
   j["timing_s"] = {{"mesh", r.mesh_seconds}, {"total", r.total_seconds}};
@@ -249,8 +248,8 @@ Json ResultsJson(const couple::SweepResult& r, const couple::Case& c) {
 }
 
 // Returns whether the file was written: a Mach number without a surface of any point has none.
-bool WriteSurface(const couple::Coupler& coupler, const couple::MachResult& m, const fs::path& path,
-                  const aero::VtkOptions& vtk) {
+bool WriteSurface(const aero::Mesh& mesh, const couple::MachResult& m, const fs::path& path,
+                  const aero::VtkOptions& vtk, const OutputUnits& units) {
   std::vector<aero::PanelField> fields;
   for (const auto& p : m.points) {
     if (!p.ok || p.surface.cp.size() == 0) continue;
@@ -260,11 +259,11 @@ bool WriteSurface(const couple::Coupler& coupler, const couple::MachResult& m, c
     };
     add("Cp", p.surface.cp);
     add("Cf", p.surface.cf);
-    add("delta_star", p.surface.delta_star);
+    add("delta_star", p.surface.delta_star * units.per_metre);
     add("vn_over_U", p.surface.vn);
   }
   if (fields.empty()) return false;
-  aero::WriteVtk(coupler.mesh(), fields, path, vtk);
+  aero::WriteVtk(mesh, fields, path, vtk);
   return true;
 }
 
@@ -714,7 +713,9 @@ int Run(const RunArgs& args) {
       couple::CsvOptions csv;
       csv.non_finite = couple::NonFinitePolicy::kBlank;
       couple::WriteCsv(dir / "results.csv", ResultsTable(result, args.per_degree), csv);
-      couple::WriteFileAtomically(dir / "results.json", ResultsJson(result, c).dump(2) + "\n");
+      couple::WriteFileAtomically(
+          dir / "results.json",
+          ResultsJson(result, c, OutputUnitsFor(args.output_units, c)).dump(2) + "\n");
       WriteRunRecord(dir, record);
       std::cerr << "interrupted by " << record.interrupted_by << ": " << result.machs.size()
                 << " of " << c.flow.mach.size() << " Mach numbers done; their tables are in "
@@ -728,17 +729,21 @@ int Run(const RunArgs& args) {
   csv.non_finite =
       couple::NonFinitePolicy::kBlank;  // failed rows: blank numbers, reason in flags/message
   couple::WriteCsv(dir / "results.csv", ResultsTable(result, args.per_degree), csv);
-  couple::WriteFileAtomically(dir / "results.json", ResultsJson(result, c).dump(2) + "\n");
+  couple::WriteFileAtomically(
+      dir / "results.json",
+      ResultsJson(result, c, OutputUnitsFor(args.output_units, c)).dump(2) + "\n");
   if (c.output.write_vtk && !args.no_vtk) {
     const couple::Coupler coupler(c,
                                   opt);  // the same mesh (deterministic); cheap next to the sweep
     const std::string ext = c.output.vtk_format == couple::VtkFormat::kVtk ? ".vtk" : ".vtu";
+    const OutputUnits units = OutputUnitsFor(args.output_units, c);
+    const aero::Mesh mesh = InUnits(coupler.mesh(), units);
     // The collection is built from the sweep's results, not from the folder, so a resumed run
     // lists the same files as an uninterrupted one and never a stale file of an earlier run.
     std::vector<aero::PvdEntry> series;
     for (const auto& m : result.machs) {
       const std::string name = std::string("surface_").append(Fmt("%.2f", m.mach)).append(ext);
-      if (m.ok && WriteSurface(coupler, m, dir / name, vtk)) AddToSeries(series, m.mach, name);
+      if (m.ok && WriteSurface(mesh, m, dir / name, vtk, units)) AddToSeries(series, m.mach, name);
     }
     aero::WritePvd(series, dir / "surface.pvd");
   }
@@ -788,6 +793,7 @@ void AddRunCommand(CLI::App& app, Action& action) {
   cmd->add_flag("--no-vtk", args->no_vtk, "do not write the surface VTK files (nor surface.pvd)");
   AddVtkFormatOption(*cmd, args->vtk_format);
   AddPerDegreeFlag(*cmd, args->per_degree);
+  AddOutputUnitsOption(*cmd, args->output_units);
   cmd->add_flag("-q,--quiet", args->quiet, "no progress bar and no summary");
   cmd->add_flag("--overwrite", args->overwrite,
                 "write into a folder that holds the results of another case (its run.json "
