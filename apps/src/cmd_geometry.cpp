@@ -1,4 +1,4 @@
-// aerocouple geometry [CASE] [-o DIR] [--format vtu|vtk] [--vtk-format ascii|binary]
+// aerocouple geometry [CASE] [-o DIR] [--format vtu|vtk] [--vtk-encoding ascii|binary]
 // Loads a case (or the built-in wrap-around-fin missile), panels its configuration, checks the mesh
 // and writes DIR/surface.vtu (or .vtk) for ParaView and DIR/geometry.json, then prints a summary.
 // Nothing is written for a bad case: the case is loaded and paneled before any file is touched,
@@ -35,7 +35,7 @@ struct GeometryArgs {
   std::string case_file;     ///< empty: the built-in case
   std::string out_dir;       ///< empty: the case's output.dir
   std::string format;        ///< empty: the case's output.format
-  std::string vtk_format;    ///< ascii | binary; empty: the case's output.vtk_format
+  std::string vtk_encoding;  ///< ascii | binary; empty: the case's output.vtk_encoding
   std::string output_units;  ///< si | case; empty: si
 };
 
@@ -64,7 +64,7 @@ int RunGeometry(const GeometryArgs& args) {
   couple::VtkFormat format = c.output.vtk_format;
   if (args.format == "vtu") format = couple::VtkFormat::kVtu;
   if (args.format == "vtk") format = couple::VtkFormat::kVtk;
-  const aero::VtkOptions vtk = VtkOptionsFor(args.vtk_format, c, format);
+  const aero::VtkOptions vtk = VtkOptionsFor(args.vtk_encoding, c, format);
   // -o is the user's own choice and may name any folder; the case's output.dir must stay inside the
   // working directory.
   const fs::path dir = args.out_dir.empty() ? couple::CheckedOutputDir(c) : fs::path(args.out_dir);
@@ -198,7 +198,7 @@ void AddGeometryCommand(CLI::App& app, Action& action) {
                   "surface file format (default: the case's "
                   "output.format, else vtu)")
       ->check(CLI::IsMember({"vtu", "vtk"}));
-  AddVtkFormatOption(*cmd, args->vtk_format);
+  AddVtkEncodingOption(*cmd, args->vtk_encoding);
   AddOutputUnitsOption(*cmd, args->output_units);
   cmd->footer("Exit status: 0 success, 2 bad case file or geometry, 1 other failure.");
   cmd->callback([args, &action] { action = [args] { return RunGeometry(*args); }; });

@@ -1,4 +1,4 @@
-// aerocouple inviscid [CASE] [-o DIR] [--vtk-format ascii|binary]
+// aerocouple inviscid [CASE] [-o DIR] [--vtk-encoding ascii|binary]
 // Panel-method (inviscid) analysis of a case: for every Mach number of the case one matrix, every
 // (alpha, beta) as a right-hand side. Writes into DIR: results.csv (Missile DATCOM column names),
 // results.json (also per component, reference values, solver summaries), and per (Mach, alpha,
@@ -44,7 +44,7 @@ struct InviscidArgs {
   std::string max_memory;    ///< empty: the system's available memory
   bool per_degree = false;   ///< derivatives of results.csv per degree
   std::string output_units;  ///< si | case; empty: si
-  std::string vtk_format;    ///< ascii | binary; empty: the case's output.vtk_format
+  std::string vtk_encoding;  ///< ascii | binary; empty: the case's output.vtk_encoding
 };
 
 std::string G(double v, int digits = 10) {
@@ -77,7 +77,7 @@ int RunInviscid(const InviscidArgs& args) {
     panel_only.mode = couple::CouplingMode::kInviscid;
     if (const auto refused = CheckMemory(c, panel_only, args.max_memory, false)) return *refused;
   }
-  const aero::VtkOptions vtk = VtkOptionsFor(args.vtk_format, c, c.output.vtk_format);
+  const aero::VtkOptions vtk = VtkOptionsFor(args.vtk_encoding, c, c.output.vtk_format);
   const aero::Mesh mesh = aero::MakeMesh(c.configuration, c.mesh);
   const OutputUnits units = OutputUnitsFor(args.output_units, c);
   const aero::Mesh shown = InUnits(mesh, units);  // the surface files' geometry
@@ -236,7 +236,7 @@ void AddInviscidCommand(CLI::App& app, Action& action) {
                   "working folder, this one may be any folder)");
   cmd->add_option("--max-memory", args->max_memory, kMaxMemoryHelp)->type_name("SIZE");
   AddPerDegreeFlag(*cmd, args->per_degree);
-  AddVtkFormatOption(*cmd, args->vtk_format);
+  AddVtkEncodingOption(*cmd, args->vtk_encoding);
   AddOutputUnitsOption(*cmd, args->output_units);
   cmd->callback([args, &action] { action = [args] { return RunInviscid(*args); }; });
 }

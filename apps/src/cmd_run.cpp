@@ -64,7 +64,7 @@ struct RunArgs {
   std::string max_memory;    ///< empty: the system's available memory
   bool per_degree = false;   ///< derivatives of results.csv per degree
   std::string output_units;  ///< si | case; empty: si
-  std::string vtk_format;    ///< ascii | binary; empty: the case's output.vtk_format
+  std::string vtk_encoding;  ///< ascii | binary; empty: the case's output.vtk_encoding
 };
 
 std::string Fmt(const char* f, double v) {
@@ -544,7 +544,7 @@ int Run(const RunArgs& args) {
   opt.meridians = args.meridians;
   opt.threads = args.threads;
   opt.Validate();
-  const aero::VtkOptions vtk = VtkOptionsFor(args.vtk_format, c, c.output.vtk_format);
+  const aero::VtkOptions vtk = VtkOptionsFor(args.vtk_encoding, c, c.output.vtk_format);
   // -o is the user's own choice and may name any folder; the case's output.dir must stay inside the
   // working directory.
   const fs::path dir = args.out_dir.empty() ? couple::CheckedOutputDir(c) : fs::path(args.out_dir);
@@ -791,7 +791,7 @@ void AddRunCommand(CLI::App& app, Action& action) {
   cmd->add_option("--max-memory", args->max_memory, kMaxMemoryHelp)->type_name("SIZE");
   cmd->add_flag("--no-plots", args->no_plots, "do not write the plots");
   cmd->add_flag("--no-vtk", args->no_vtk, "do not write the surface VTK files (nor surface.pvd)");
-  AddVtkFormatOption(*cmd, args->vtk_format);
+  AddVtkEncodingOption(*cmd, args->vtk_encoding);
   AddPerDegreeFlag(*cmd, args->per_degree);
   AddOutputUnitsOption(*cmd, args->output_units);
   cmd->add_flag("-q,--quiet", args->quiet, "no progress bar and no summary");

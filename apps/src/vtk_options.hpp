@@ -1,5 +1,5 @@
 #pragma once
-// --vtk-format ascii|binary, shared by the commands that write surface files (run, inviscid,
+// --vtk-encoding ascii|binary, shared by the commands that write surface files (run, inviscid,
 // geometry), so that all three take the same values and say the same thing in --help.
 #include <CLI/CLI.hpp>
 #include <algorithm>
@@ -13,12 +13,12 @@
 
 namespace aerocouple_cli {
 
-inline void AddVtkFormatOption(CLI::App& cmd, std::string& value) {
-  cmd.add_option("--vtk-format", value,
+inline void AddVtkEncodingOption(CLI::App& cmd, std::string& value) {
+  cmd.add_option("--vtk-encoding", value,
                  "how the .vtu surface files store their arrays: ascii (numbers as text, "
                  "readable and diffable) or binary (raw little-endian bytes in an appended "
                  "block: about half the size and faster to load); ParaView reads both. "
-                 "Default: the case's output.vtk_format, else ascii")
+                 "Default: the case's output.vtk_encoding, else ascii")
       ->check(CLI::IsMember({"ascii", "binary"}));
 }
 
@@ -33,7 +33,7 @@ inline aero::VtkOptions VtkOptionsFor(const std::string& flag, const couple::Cas
   if (flag == "binary") o.encoding = aero::VtkEncoding::kBinaryAppended;
   if (o.encoding == aero::VtkEncoding::kBinaryAppended && format == couple::VtkFormat::kVtk)
     throw aero::InvalidArgument(
-        flag.empty() ? "output.vtk_format" : "--vtk-format", "binary",
+        flag.empty() ? "output.vtk_encoding" : "--vtk-encoding", "binary",
         "needs the XML surface format (vtu); the legacy vtk format is written as ASCII only");
   return o;
 }

@@ -83,7 +83,7 @@ std::map<std::string, std::string> KeyHomes() {
        {"body_rings", "panels_per_ring", "nose_panels_per_ring", "segment_panels_per_ring",
         "fin_strips", "fin_chordwise", "base_rings", "spacing", "cluster", "growth"}},
       {"coupling", {"mode", "max_iterations", "tolerance", "relaxation", "viscous_crossflow"}},
-      {"output", {"dir", "format", "vtk_format", "vtk"}},
+      {"output", {"dir", "format", "vtk_encoding", "vtk"}},
       {"reference", {"area", "moment_point"}},
       {"body", {"diameter", "nose", "sections", "stations"}},
       {"body.nose", {"bluntness_radius", "power", "haack_c", "ogive_radius"}},
@@ -694,7 +694,7 @@ void CaseReader::ReadCoupling(const Value& v, CouplingOptions& coupling) {
 }
 
 void CaseReader::ReadOutput(const Value& v, OutputOptions& output) {
-  const MapReader m = v.Map({"dir", "format", "vtk_format", "vtk"});
+  const MapReader m = v.Map({"dir", "format", "vtk_encoding", "vtk"});
   if (auto x = m.Get("dir")) {
     output.dir = x->String();
     output.dir_line = x->position().line;
@@ -704,7 +704,7 @@ void CaseReader::ReadOutput(const Value& v, OutputOptions& output) {
     output.vtk_format =
         x->Choice({"vtu", "vtk"}, "VTK format") == 0 ? VtkFormat::kVtu : VtkFormat::kVtk;
   }
-  if (auto x = m.Get("vtk_format")) {
+  if (auto x = m.Get("vtk_encoding")) {
     output.vtk_encoding = x->Choice({"ascii", "binary"}, "VTK encoding") == 0
                               ? aero::VtkEncoding::kAscii
                               : aero::VtkEncoding::kBinaryAppended;

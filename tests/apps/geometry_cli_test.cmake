@@ -37,27 +37,27 @@ if(area LESS 0.00785 OR area GREATER 0.00786)
 endif()
 expect_contains("${ogive_OUT}" "${total}" "summary prints the panel total of geometry.json")
 
-# --vtk-format binary: raw appended arrays with UInt64 headers, the components named, smaller than
+# --vtk-encoding binary: raw appended arrays with UInt64 headers, the components named, smaller than
 # the ASCII file of the same mesh.
-run_cli(0 ogive_bin geometry ${SOURCE_DIR}/examples/ogive_cylinder.yaml -o ${WORK_DIR}/ogive_bin --vtk-format binary)
+run_cli(0 ogive_bin geometry ${SOURCE_DIR}/examples/ogive_cylinder.yaml -o ${WORK_DIR}/ogive_bin --vtk-encoding binary)
 file(STRINGS ${WORK_DIR}/ogive_bin/surface.vtu tags REGEX "AppendedData|header_type|component_names")
-expect_contains("${tags}" "<AppendedData encoding=\"raw\">" "geometry --vtk-format binary")
-expect_contains("${tags}" "header_type=\"UInt64\"" "geometry --vtk-format binary")
-expect_contains("${tags}" "Name=\"component_names\"" "geometry --vtk-format binary")
+expect_contains("${tags}" "<AppendedData encoding=\"raw\">" "geometry --vtk-encoding binary")
+expect_contains("${tags}" "header_type=\"UInt64\"" "geometry --vtk-encoding binary")
+expect_contains("${tags}" "Name=\"component_names\"" "geometry --vtk-encoding binary")
 file(SIZE ${WORK_DIR}/ogive/surface.vtu ascii_size)
 file(SIZE ${WORK_DIR}/ogive_bin/surface.vtu bin_size)
 if(NOT bin_size LESS ascii_size)
   message(FATAL_ERROR "binary surface.vtu ${bin_size} bytes, ASCII ${ascii_size}: expected smaller")
 endif()
 run_cli(0 help_vtk geometry --help)
-expect_contains("${help_vtk_OUT}" "--vtk-format" "geometry --help")
+expect_contains("${help_vtk_OUT}" "--vtk-encoding" "geometry --help")
 # A bad value: exit 2 from the parser, naming the option; binary with --format vtk: exit 2 too.
-run_cli(2 badvtk geometry ${SOURCE_DIR}/examples/ogive_cylinder.yaml -o ${WORK_DIR}/badvtk --vtk-format zip)
-expect_contains("${badvtk_ERR}" "--vtk-format" "a bad --vtk-format names the option")
-run_cli(2 legacybin geometry -o ${WORK_DIR}/legacybin --format vtk --vtk-format binary)
-expect_contains("${legacybin_ERR}" "--vtk-format = binary" "binary with --format vtk")
+run_cli(2 badvtk geometry ${SOURCE_DIR}/examples/ogive_cylinder.yaml -o ${WORK_DIR}/badvtk --vtk-encoding zip)
+expect_contains("${badvtk_ERR}" "--vtk-encoding" "a bad --vtk-encoding names the option")
+run_cli(2 legacybin geometry -o ${WORK_DIR}/legacybin --format vtk --vtk-encoding binary)
+expect_contains("${legacybin_ERR}" "--vtk-encoding = binary" "binary with --format vtk")
 if(EXISTS ${WORK_DIR}/badvtk OR EXISTS ${WORK_DIR}/legacybin)
-  message(FATAL_ERROR "a refused --vtk-format must write nothing")
+  message(FATAL_ERROR "a refused --vtk-encoding must write nothing")
 endif()
 
 # The built-in case (no CASE argument), legacy VTK.

@@ -74,12 +74,12 @@ endif()
 file(STRINGS ${WORK_DIR}/out/surface_0.3_4.csv surf LIMIT_COUNT 1)
 expect_contains("${surf}" "x,y,z,nx,ny,nz,area,component,cp,u,v,w,local_mach" "surface csv header")
 
-# --vtk-format binary: the same surfaces as raw appended data; a bad value is exit 2 naming it.
-run_cli(0 bin inviscid ${WORK_DIR}/small.yaml -o ${WORK_DIR}/out_bin --vtk-format binary)
+# --vtk-encoding binary: the same surfaces as raw appended data; a bad value is exit 2 naming it.
+run_cli(0 bin inviscid ${WORK_DIR}/small.yaml -o ${WORK_DIR}/out_bin --vtk-encoding binary)
 file(STRINGS ${WORK_DIR}/out_bin/surface_0.3_4.vtu bin_tags REGEX "AppendedData")
-expect_contains("${bin_tags}" "<AppendedData encoding=\"raw\">" "inviscid --vtk-format binary")
-run_cli(2 badvtk inviscid ${WORK_DIR}/small.yaml -o ${WORK_DIR}/out_badvtk --vtk-format text)
-expect_contains("${badvtk_ERR}" "--vtk-format" "a bad --vtk-format names the option")
+expect_contains("${bin_tags}" "<AppendedData encoding=\"raw\">" "inviscid --vtk-encoding binary")
+run_cli(2 badvtk inviscid ${WORK_DIR}/small.yaml -o ${WORK_DIR}/out_badvtk --vtk-encoding text)
+expect_contains("${badvtk_ERR}" "--vtk-encoding" "a bad --vtk-encoding names the option")
 
 # A broken case: exit 2, nothing written.
 file(WRITE ${WORK_DIR}/bad.yaml "name: bad\nbody: {diameter: -1}\n")

@@ -41,7 +41,7 @@ if(ascii_tags MATCHES "AppendedData")
   message(FATAL_ERROR "the default surface files are ASCII, yet one has appended data")
 endif()
 
-# The case key output.vtk_format: binary gives raw appended surface files; --vtk-format ascii
+# The case key output.vtk_encoding: binary gives raw appended surface files; --vtk-encoding ascii
 # overrides it.
 file(WRITE ${WORK_DIR}/bin.yaml
 "name: small ogive-cylinder, binary surfaces
@@ -49,16 +49,16 @@ body: {diameter: 0.1, nose: {shape: tangent_ogive, length: 0.3}, sections: [{sha
 flow: {mach: [2.0], alpha_deg: [0], beta_deg: [0], altitude: 0, transition: turbulent}
 mesh: {body_rings: 30, panels_per_ring: 8}
 coupling: {mode: pressure}
-output: {vtk_format: binary}
+output: {vtk_encoding: binary}
 ")
 run_cli(0 bin run bin.yaml -o out_bin --meridians 1 -q --no-plots)
 file(STRINGS ${WORK_DIR}/out_bin/surface_2.00.vtu bin_tags REGEX "AppendedData|header_type")
-expect_contains("${bin_tags}" "<AppendedData encoding=\"raw\">" "output.vtk_format: binary")
-expect_contains("${bin_tags}" "header_type=\"UInt64\"" "output.vtk_format: binary")
-run_cli(0 bin_ascii run bin.yaml -o out_bin_ascii --meridians 1 -q --no-plots --vtk-format ascii)
+expect_contains("${bin_tags}" "<AppendedData encoding=\"raw\">" "output.vtk_encoding: binary")
+expect_contains("${bin_tags}" "header_type=\"UInt64\"" "output.vtk_encoding: binary")
+run_cli(0 bin_ascii run bin.yaml -o out_bin_ascii --meridians 1 -q --no-plots --vtk-encoding ascii)
 file(STRINGS ${WORK_DIR}/out_bin_ascii/surface_2.00.vtu override_tags REGEX "AppendedData")
 if(override_tags)
-  message(FATAL_ERROR "--vtk-format ascii must override output.vtk_format: binary")
+  message(FATAL_ERROR "--vtk-encoding ascii must override output.vtk_encoding: binary")
 endif()
 file(SIZE ${WORK_DIR}/out_bin/surface_2.00.vtu bin_size)
 file(SIZE ${WORK_DIR}/out_bin_ascii/surface_2.00.vtu ascii_size)
@@ -66,22 +66,22 @@ if(NOT bin_size LESS ascii_size)
   message(FATAL_ERROR "binary surface ${bin_size} bytes, ASCII ${ascii_size}: expected smaller")
 endif()
 
-# A bad --vtk-format is refused by the parser (exit 2, the option named) before any computing; so
-# is a bad output.vtk_format (the key named), and binary with the legacy format.
-run_cli(2 badvtk run small.yaml -o out_badvtk -q --vtk-format base64)
-expect_contains("${badvtk_ERR}" "--vtk-format" "a bad --vtk-format names the option")
+# A bad --vtk-encoding is refused by the parser (exit 2, the option named) before any computing; so
+# is a bad output.vtk_encoding (the key named), and binary with the legacy format.
+run_cli(2 badvtk run small.yaml -o out_badvtk -q --vtk-encoding base64)
+expect_contains("${badvtk_ERR}" "--vtk-encoding" "a bad --vtk-encoding names the option")
 file(WRITE ${WORK_DIR}/badkey.yaml
 "body: {diameter: 0.1, nose: {shape: cone, length: 0.3}}
-output: {vtk_format: hex}
+output: {vtk_encoding: hex}
 ")
 run_cli(2 badkey run badkey.yaml -o out_badkey -q)
-expect_contains("${badkey_ERR}" "output.vtk_format" "a bad output.vtk_format names the key")
+expect_contains("${badkey_ERR}" "output.vtk_encoding" "a bad output.vtk_encoding names the key")
 file(WRITE ${WORK_DIR}/legacy.yaml
 "body: {diameter: 0.1, nose: {shape: cone, length: 0.3}}
 output: {format: vtk}
 ")
-run_cli(2 legacybin run legacy.yaml -o out_legacybin -q --vtk-format binary)
-expect_contains("${legacybin_ERR}" "--vtk-format = binary" "binary with the legacy format")
+run_cli(2 legacybin run legacy.yaml -o out_legacybin -q --vtk-encoding binary)
+expect_contains("${legacybin_ERR}" "--vtk-encoding = binary" "binary with the legacy format")
 foreach(d out_badvtk out_badkey out_legacybin)
   if(EXISTS ${WORK_DIR}/${d})
     message(FATAL_ERROR "refused input must write nothing, but ${d} exists")
@@ -89,7 +89,7 @@ foreach(d out_badvtk out_badkey out_legacybin)
 endforeach()
 
 run_cli(0 runhelp run --help)
-expect_contains("${runhelp_OUT}" "--vtk-format" "run --help")
+expect_contains("${runhelp_OUT}" "--vtk-encoding" "run --help")
 expect_contains("${runhelp_OUT}" "ParaView reads both" "run --help")
 
 file(READ ${WORK_DIR}/out/results.csv csv)

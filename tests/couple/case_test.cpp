@@ -194,17 +194,17 @@ TEST(OutputOptions, VtkFormatChoosesTheVtuEncodingAndRefusesOtherValues) {
   const std::string body = "body: {diameter: 0.1, nose: {shape: cone, length: 0.3}}\n";
   EXPECT_EQ(couple::LoadCaseFromString(body, "default").output.vtk_encoding,
             aero::VtkEncoding::kAscii);
-  EXPECT_EQ(couple::LoadCaseFromString(body + "output: {vtk_format: binary}\n", "binary")
+  EXPECT_EQ(couple::LoadCaseFromString(body + "output: {vtk_encoding: binary}\n", "binary")
                 .output.vtk_encoding,
             aero::VtkEncoding::kBinaryAppended);
-  EXPECT_EQ(couple::LoadCaseFromString(body + "output: {vtk_format: ascii}\n", "ascii")
+  EXPECT_EQ(couple::LoadCaseFromString(body + "output: {vtk_encoding: ascii}\n", "ascii")
                 .output.vtk_encoding,
             aero::VtkEncoding::kAscii);
   try {
-    couple::LoadCaseFromString(body + "output: {vtk_format: base64}\n", "bad");
+    couple::LoadCaseFromString(body + "output: {vtk_encoding: base64}\n", "bad");
     FAIL() << "no error";
   } catch (const couple::CaseError& e) {
-    EXPECT_EQ(e.key(), "output.vtk_format");
+    EXPECT_EQ(e.key(), "output.vtk_encoding");
     EXPECT_TRUE(Contains(e.what(), "binary")) << e.what();  // the choices are named
   }
 }

@@ -110,7 +110,7 @@ enum class VtkFormat { kVtu, kVtk };  ///< XML unstructured grid, or legacy ASCI
 struct COUPLE_EXPORT OutputOptions {
   std::filesystem::path dir = "results";  ///< output folder (relative: to the working directory)
   VtkFormat vtk_format = VtkFormat::kVtu;
-  /// The case key `vtk_format` (ascii | binary): how a .vtu stores its arrays.
+  /// The case key `vtk_encoding` (ascii | binary): how a .vtu stores its arrays.
   aero::VtkEncoding vtk_encoding = aero::VtkEncoding::kAscii;
   bool write_vtk = true;  ///< write the surface with its fields for ParaView
   int dir_line = 0;  ///< where `dir` stands in the case file, for messages (0: not from a file)
