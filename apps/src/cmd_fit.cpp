@@ -22,6 +22,7 @@
 #include "aero/error.hpp"
 #include "aero/profile_fit.hpp"
 #include "commands.hpp"
+#include "couple/detail/stations_input.hpp"
 #include "couple/output.hpp"
 #include "terminal.hpp"
 
@@ -41,86 +42,10 @@ struct FitArgs {
   std::string criterion = "aicc";
 };
 
-/// A bad stations file: the message names the file, line and column.
-struct CsvError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
-
 double UnitFactor(const std::string& units) {  // metres per unit
   static const std::map<std::string, double> kFactors = {
       {"m", 1.0}, {"mm", 1e-3}, {"in", 0.0254}, {"ft", 0.3048}};
   return kFactors.at(units);
-}
-
-std::string Trim(const std::string& s) {
-  const auto b = s.find_first_not_of(" \t\r");
-  if (b == std::string::npos) return "";
-  const auto e = s.find_last_not_of(" \t\r");
-  return s.substr(b, e - b + 1);
-}
-
-struct StationsFile {
-  std::vector<Eigen::Vector2d> stations;  // in the file's units
-  std::vector<int> lines;                 // source line of each station
-};
-
-/// Reads a CSV with the header `x,r`; '#' starts a comment (whole line or trailing); blank lines
-/// are skipped. Every data line holds exactly two numbers.
-StationsFile ReadStations(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw CsvError(path + ": cannot open the file");
-  StationsFile out;
-  std::string raw;
-  int line_no = 0;
-  bool header_seen = false;
-  while (std::getline(in, raw)) {
-    ++line_no;
-    const auto hash = raw.find('#');
-    const std::string line = Trim(hash == std::string::npos ? raw : raw.substr(0, hash));
-    if (line.empty()) continue;
-    std::vector<std::string> fields;
-    std::vector<int> columns;  // 1-based character column where each field starts
-    std::size_t start = 0;
-    const std::size_t offset = raw.find_first_not_of(" \t");
-    while (true) {
-      const auto comma = line.find(',', start);
-      const std::string f =
-          line.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
-      const auto lead = f.find_first_not_of(" \t");
-      columns.push_back(
-          static_cast<int>(offset + start + (lead == std::string::npos ? 0 : lead) + 1));
-      fields.push_back(Trim(f));
-      if (comma == std::string::npos) break;
-      start = comma + 1;
-    }
-    const std::string where = path + ":" + std::to_string(line_no);
-    if (!header_seen) {
-      if (fields.size() != 2 || fields[0] != "x" || fields[1] != "r")
-        throw CsvError(where + ":1: expected the header 'x,r', found '" + line + "'");
-      header_seen = true;
-      continue;
-    }
-    if (fields.size() != 2)
-      throw CsvError(where + ":" + std::to_string(columns.back()) +
-                     ": expected 2 columns (x,r), found " + std::to_string(fields.size()));
-    Eigen::Vector2d p;
-    for (int k = 0; k < 2; ++k) {
-      const std::string& f = fields[static_cast<std::size_t>(k)];
-      const char* name = k == 0 ? "x" : "r";
-      const std::string at = where + ":" + std::to_string(columns[static_cast<std::size_t>(k)]);
-      if (f.empty()) throw CsvError(at + ": column " + name + " is empty");
-      char* end = nullptr;
-      errno = 0;
-      const double v = std::strtod(f.c_str(), &end);
-      if (end != f.c_str() + f.size() || errno == ERANGE || !std::isfinite(v))
-        throw CsvError(at + ": column " + name + ": '" + f + "' is not a finite number");
-      p[k] = v;
-    }
-    out.stations.push_back(p);
-    out.lines.push_back(line_no);
-  }
-  if (!header_seen) throw CsvError(path + ": empty file; expected the header 'x,r' and stations");
-  return out;
 }
 
 std::string Num(double v) {
@@ -147,10 +72,10 @@ nlohmann::json JsonNumber(double v) {
 }
 
 int RunFit(const FitArgs& args) {
-  StationsFile file;
+  couple::detail::StationsInput file;
   try {
-    file = ReadStations(args.stations_file);
-  } catch (const CsvError& e) {
+    file = couple::detail::ReadStationsInput(fs::path(args.stations_file));
+  } catch (const std::runtime_error& e) {
     std::cerr << "error: " << TerminalSafe(e.what()) << "\n";
     return kExitBadInput;
   }
