@@ -5,6 +5,7 @@
 #include <array>
 #include <cmath>
 #include <iterator>
+#include <numbers>
 #include <utility>
 
 #include "couple/error.hpp"
@@ -128,7 +129,7 @@ ViscousCrossflow ComputeViscousCrossflow(const aero::BodyProfile& body,
                                          const aero::Attitude& attitude, double mach,
                                          double reynolds_per_metre,
                                          const aero::ReferenceValues& reference) {
-  const double half_pi = 0.5 * 3.14159265358979323846;
+  constexpr double half_pi = 0.5 * std::numbers::pi;
   Require(std::isfinite(attitude.alpha) && std::abs(attitude.alpha) < half_pi, "attitude.alpha",
           attitude.alpha, "must be finite, |alpha| < pi/2 [rad]");
   Require(std::isfinite(attitude.beta) && std::abs(attitude.beta) < half_pi, "attitude.beta",

@@ -27,3 +27,15 @@ function(expect_file path)
     message(FATAL_ERROR "expected file ${path} to exist")
   endif()
 endfunction()
+
+# expect_partly_done(<run.json> <what>): the run record says the set is incomplete, with some but
+# not all of its points done (a run stopped part way).
+function(expect_partly_done path what)
+  file(READ ${path} run)
+  expect_contains("${run}" "\"complete\": false" "${what}: run.json marked incomplete")
+  string(JSON planned GET "${run}" planned points)
+  string(JSON done GET "${run}" done points)
+  if(done LESS 1 OR NOT done LESS planned)
+    message(FATAL_ERROR "${what}: ${done} of ${planned} points done; expected some, not all (the Mach numbers may need to be slower)\n${run}")
+  endif()
+endfunction()
