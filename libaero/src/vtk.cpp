@@ -276,13 +276,19 @@ void WriteAtomically(const std::filesystem::path& path,
       throw std::runtime_error("cannot open " + tmp.string() +
                                " for writing: " + std::strerror(errno));
     os.precision(17);
+    errno = 0;
     body(os);
     os.flush();
     if (!os) {
+      // The stream keeps no reason; errno still holds the failed write's (ENOSPC on a full disk,
+      // EFBIG over a file-size limit), when the C library set one.
+      const int err = errno;
       os.close();
       std::error_code ec;
       std::filesystem::remove(tmp, ec);
-      throw std::runtime_error("write to " + tmp.string() + " failed");
+      throw std::runtime_error("cannot write " + path.string() + ": " +
+                               (err != 0 ? std::strerror(err) : "the write failed") +
+                               " (its temporary file is removed)");
     }
   }
   std::error_code ec;
