@@ -26,6 +26,7 @@
 #include <optional>
 #include <string>
 
+#include "aero/mesh.hpp"
 #include "aero/vtk.hpp"
 #include "checkpoint.hpp"
 #include "columns.hpp"
@@ -631,6 +632,11 @@ int Run(const RunArgs& args) {
               << c.flow.mach.size() - todo.size() << " of " << c.flow.mach.size()
               << " Mach numbers kept, " << todo.size() << " to compute\n";
 
+  // The reference values and panel count of results.json as it grows Mach number by Mach number
+  // (the sweep's own mesh is the same: meshing is deterministic).
+  const aero::Mesh preview = aero::MakeMesh(c.configuration, c.mesh);
+  const OutputUnits units = OutputUnitsFor(args.output_units, c);
+
   // 2. The sweep, with a progress bar on a terminal.
   const bool tty = !args.quiet && ProgressBar::StdoutIsTerminal();
   couple::SweepResult result;
@@ -678,11 +684,15 @@ int Run(const RunArgs& args) {
           couple::SweepResult partial;
           partial.case_name = c.name;
           partial.mode = opt.mode;
+          partial.reference = preview.reference;
+          partial.panels = static_cast<int>(preview.size());
           for (const auto& f : finished)
             if (f) partial.machs.push_back(*f);
           count_finished();
           couple::WriteCsv(dir / "results.csv", ResultsTable(partial, args.per_degree),
                            partial_csv);
+          couple::WriteFileAtomically(dir / "results.json",
+                                      ResultsJson(partial, c, units).dump(2) + "\n");
           WriteRunRecord(dir, record);
           if (!m.ok) {
             warn(TerminalSafe("M = " + Fmt("%g", m.mach) + ": no result: " + m.message));
@@ -713,9 +723,8 @@ int Run(const RunArgs& args) {
       couple::CsvOptions csv;
       csv.non_finite = couple::NonFinitePolicy::kBlank;
       couple::WriteCsv(dir / "results.csv", ResultsTable(result, args.per_degree), csv);
-      couple::WriteFileAtomically(
-          dir / "results.json",
-          ResultsJson(result, c, OutputUnitsFor(args.output_units, c)).dump(2) + "\n");
+      couple::WriteFileAtomically(dir / "results.json",
+                                  ResultsJson(result, c, units).dump(2) + "\n");
       WriteRunRecord(dir, record);
       std::cerr << "interrupted by " << record.interrupted_by << ": " << result.machs.size()
                 << " of " << c.flow.mach.size() << " Mach numbers done; their tables are in "
@@ -729,14 +738,11 @@ int Run(const RunArgs& args) {
   csv.non_finite =
       couple::NonFinitePolicy::kBlank;  // failed rows: blank numbers, reason in flags/message
   couple::WriteCsv(dir / "results.csv", ResultsTable(result, args.per_degree), csv);
-  couple::WriteFileAtomically(
-      dir / "results.json",
-      ResultsJson(result, c, OutputUnitsFor(args.output_units, c)).dump(2) + "\n");
+  couple::WriteFileAtomically(dir / "results.json", ResultsJson(result, c, units).dump(2) + "\n");
   if (c.output.write_vtk && !args.no_vtk) {
     const couple::Coupler coupler(c,
                                   opt);  // the same mesh (deterministic); cheap next to the sweep
     const std::string ext = c.output.vtk_format == couple::VtkFormat::kVtk ? ".vtk" : ".vtu";
-    const OutputUnits units = OutputUnitsFor(args.output_units, c);
     const aero::Mesh mesh = InUnits(coupler.mesh(), units);
     // The collection is built from the sweep's results, not from the folder, so a resumed run
     // lists the same files as an uninterrupted one and never a stale file of an earlier run.

@@ -64,3 +64,11 @@ string(FIND "${twice_run}" "interrupted_by" recorded)
 if(NOT said EQUAL -1 OR NOT recorded EQUAL -1)
   message(FATAL_ERROR "two SIGINTs: the run stopped cleanly instead of at once\n${twice_ERR}")
 endif()
+# What was finished before is on disk all the same: results.csv and results.json are written after
+# every Mach number, not only when the run ends.
+file(READ ${WORK_DIR}/twice/results.json twice_json)
+string(JSON twice_points LENGTH "${twice_json}" points)
+string(JSON twice_mach GET "${twice_json}" points 0 mach)
+if(NOT twice_points EQUAL 1 OR NOT twice_mach EQUAL 2)
+  message(FATAL_ERROR "two SIGINTs: results.json should hold the first Mach number's point\n${twice_json}")
+endif()
